@@ -1,0 +1,46 @@
+// A scene file, parsed and validated against a schema, with every default filled in. Solvers
+// read their values from root() after validation, so a value they read always exists and has
+// the documented type and range.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cosim/common/scene_schema.hpp"
+
+namespace cosim::scene {
+
+// All problems found in a scene (not just the first), each with file, line and key.
+class SceneError : public std::runtime_error {
+ public:
+  explicit SceneError(std::vector<SceneIssue> issues);
+  const std::vector<SceneIssue>& issues() const { return issues_; }
+
+ private:
+  std::vector<SceneIssue> issues_;
+};
+
+class Scene {
+ public:
+  // Throws SceneError when the file is missing, is not YAML, or breaks the schema.
+  static Scene load(const std::string& path, const Key& schema);
+  static Scene parse(const std::string& text, const std::string& path, const Key& schema);
+
+  const YAML::Node& root() const { return root_; }
+  const std::string& path() const { return path_; }
+  const std::string& text() const { return text_; }
+  int dimension() const { return dimension_; }
+  bool has(const std::string& section) const { return static_cast<bool>(root_[section]); }
+
+ private:
+  YAML::Node root_;
+  std::string path_;
+  std::string text_;
+  int dimension_ = 0;
+};
+
+// Helpers for reading validated values.
+std::vector<double> as_vector(const YAML::Node& node);
+
+}  // namespace cosim::scene

@@ -1,0 +1,266 @@
+#include "cosim/common/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace cosim::scene {
+namespace {
+
+std::string join_path(const std::string& parent, const std::string& name) {
+  return parent.empty() ? name : parent + "." + name;
+}
+
+std::string quote(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a section";
+  return "nothing";
+}
+
+std::optional<double> to_number(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  const std::string& text = node.Scalar();
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return std::nullopt;
+  return value;
+}
+
+class Validator {
+ public:
+  Validator(ErrorSink& errors, int dimension) : errors_(errors), dimension_(dimension) {}
+
+  void section(YAML::Node node, const Key& schema, const std::string& path) {
+    if (!node.IsMap()) {
+      errors_.add(node.Mark(), path, "expected a section (key: value pairs), found " + quote(node));
+      return;
+    }
+    std::vector<std::string> names;
+    for (const auto& child : schema.children) names.push_back(child.name);
+    const std::size_t issues_before = errors_.issues().size();
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      if (!schema.child(name)) {
+        std::string message = "unknown key '" + name + "'";
+        message += path.empty() ? " at the top level" : " in section '" + path + "'";
+        if (auto guess = nearest(name, names)) message += "; did you mean '" + *guess + "'?";
+        errors_.add(it->first.Mark(), join_path(path, name), message);
+      }
+    }
+    for (const auto& child : schema.children) {
+      const std::string child_path = join_path(path, child.name);
+      if (YAML::Node value = node[child.name]; value) {
+        this->value(value, child, child_path);
+        continue;
+      }
+      if (child.is_required) {
+        errors_.add(node.Mark(), child_path,
+                    "required key '" + child.name + "' is missing" +
+                        (path.empty() ? std::string() : " in section '" + path + "'") +
+                        (child.meaning_text.empty() ? "" : " (" + child.meaning_text + ")"));
+      } else if (!child.default_text.empty()) {
+        node[child.name] = default_node(child);
+      } else if (child.type == Type::Section && has_full_defaults(child)) {
+        YAML::Node filled(YAML::NodeType::Map);
+        node[child.name] = filled;
+        this->value(node[child.name], child, child_path);
+      }
+    }
+    if (schema.check && errors_.issues().size() == issues_before) schema.check(node, path, errors_);
+  }
+
+  void value(YAML::Node node, const Key& key, const std::string& path) {
+    switch (key.type) {
+      case Type::Free: return;
+      case Type::Section: section(node, key, path); return;
+      case Type::SectionList: {
+        if (!node.IsSequence()) {
+          errors_.add(node.Mark(), path, "expected a list of sections, found " + quote(node));
+          return;
+        }
+        for (std::size_t i = 0; i < node.size(); ++i) {
+          section(node[i], key, path + "[" + std::to_string(i) + "]");
+        }
+        return;
+      }
+      case Type::StringList: {
+        if (!node.IsSequence()) {
+          errors_.add(node.Mark(), path, "expected a list of strings, found " + quote(node));
+          return;
+        }
+        for (std::size_t i = 0; i < node.size(); ++i) {
+          if (!node[i].IsScalar()) {
+            errors_.add(node[i].Mark(), path + "[" + std::to_string(i) + "]",
+                        "expected a string, found " + quote(node[i]));
+          }
+        }
+        return;
+      }
+      case Type::Vector: vector(node, key, path); return;
+      case Type::Boolean: {
+        bool flag;
+        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, flag)) {
+          errors_.add(node.Mark(), path, "expected true or false, found " + quote(node));
+        }
+        return;
+      }
+      case Type::String:
+        if (!node.IsScalar()) errors_.add(node.Mark(), path, "expected a string, found " + quote(node));
+        return;
+      case Type::Choice: {
+        if (!node.IsScalar()) {
+          errors_.add(node.Mark(), path, "expected one of " + type_name(key).substr(7) +
+                                             ", found " + quote(node));
+          return;
+        }
+        const std::string& text = node.Scalar();
+        for (const auto& c : key.choice_list) {
+          if (c == text) return;
+        }
+        std::string message = "'" + text + "' is not " + type_name(key);
+        if (auto guess = nearest(text, key.choice_list)) message += "; did you mean '" + *guess + "'?";
+        errors_.add(node.Mark(), path, message);
+        return;
+      }
+      case Type::Integer: {
+        const auto number = to_number(node);
+        if (!number || std::floor(*number) != *number || node.Scalar().find_first_of(".eE") != std::string::npos) {
+          errors_.add(node.Mark(), path, "expected an integer, found " + quote(node));
+          return;
+        }
+        range(node, key, path, *number);
+        return;
+      }
+      case Type::Number: {
+        const auto number = to_number(node);
+        if (!number) {
+          errors_.add(node.Mark(), path, "expected a number, found " + quote(node));
+          return;
+        }
+        range(node, key, path, *number);
+        return;
+      }
+    }
+  }
+
+ private:
+  void vector(YAML::Node node, const Key& key, const std::string& path) {
+    if (!node.IsSequence()) {
+      errors_.add(node.Mark(), path, "expected a list of numbers like [0, 1], found " + quote(node));
+      return;
+    }
+    if (key.length_is_dimension && dimension_ > 0 && static_cast<int>(node.size()) != dimension_) {
+      errors_.add(node.Mark(), path,
+                  "has " + std::to_string(node.size()) + " components; the scene is " +
+                      std::to_string(dimension_) + "D, so it needs " + std::to_string(dimension_));
+      return;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const auto number = to_number(node[i]);
+      const std::string item = path + "[" + std::to_string(i) + "]";
+      if (!number) {
+        errors_.add(node[i].Mark(), item, "expected a number, found " + quote(node[i]));
+      } else {
+        range(node[i], key, item, *number);
+      }
+    }
+  }
+
+  void range(const YAML::Node& node, const Key& key, const std::string& path, double v) {
+    if (!std::isfinite(v)) {
+      errors_.add(node.Mark(), path, "must be a finite number, found " + quote(node));
+      return;
+    }
+    const std::string unit = key.unit_text.empty() ? "" : " " + key.unit_text;
+    std::ostringstream bound;
+    if (key.lower && (key.lower_exclusive ? !(v > *key.lower) : !(v >= *key.lower))) {
+      bound << "is " << node.Scalar() << unit << "; it must be "
+            << (key.lower_exclusive ? "greater than " : "at least ") << *key.lower << unit;
+    } else if (key.upper && !(v <= *key.upper)) {
+      bound << "is " << node.Scalar() << unit << "; it must be at most " << *key.upper << unit;
+    }
+    if (!bound.str().empty()) errors_.add(node.Mark(), path, bound.str());
+  }
+
+  YAML::Node default_node(const Key& key) const {
+    YAML::Node value = YAML::Load(key.default_text);
+    if (key.type == Type::Vector && key.length_is_dimension && value.IsScalar()) {
+      YAML::Node filled(YAML::NodeType::Sequence);
+      for (int i = 0; i < dimension_; ++i) filled.push_back(value.Scalar());
+      return filled;
+    }
+    return value;
+  }
+
+  static bool has_full_defaults(const Key& section) {
+    for (const auto& c : section.children) {
+      if (c.is_required) return false;
+    }
+    return true;
+  }
+
+  ErrorSink& errors_;
+  int dimension_;
+};
+
+}  // namespace
+
+SceneError::SceneError(std::vector<SceneIssue> issues)
+    : std::runtime_error([&] {
+        std::string text;
+        for (const auto& issue : issues) {
+          if (!text.empty()) text += '\n';
+          text += issue.format();
+        }
+        return text;
+      }()),
+      issues_(std::move(issues)) {}
+
+Scene Scene::load(const std::string& path, const Key& schema) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    SceneIssue issue;
+    issue.file = path;
+    issue.message = "cannot open the scene file";
+    throw SceneError({issue});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path, schema);
+}
+
+Scene Scene::parse(const std::string& text, const std::string& path, const Key& schema) {
+  ErrorSink errors(path);
+  Scene scene;
+  scene.path_ = path;
+  scene.text_ = text;
+  try {
+    scene.root_ = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    errors.add(e.mark, "", "not valid YAML: " + e.msg);
+    throw SceneError(errors.issues());
+  }
+  if (!scene.root_.IsMap()) {
+    errors.add(scene.root_.Mark(), "", "a scene is a YAML map of sections; found something else");
+    throw SceneError(errors.issues());
+  }
+  // The dimension decides the length of every vector, so it is read first.
+  if (YAML::Node dim = scene.root_["dimension"]; dim && dim.IsScalar()) {
+    const auto value = to_number(dim);
+    if (value && (*value == 2 || *value == 3)) scene.dimension_ = static_cast<int>(*value);
+  }
+  Validator(errors, scene.dimension_).section(scene.root_, schema, "");
+  if (!errors.empty()) throw SceneError(errors.issues());
+  return scene;
+}
+
+std::vector<double> as_vector(const YAML::Node& node) {
+  std::vector<double> values;
+  values.reserve(node.size());
+  for (const auto& item : node) values.push_back(item.as<double>());
+  return values;
+}
+
+}  // namespace cosim::scene

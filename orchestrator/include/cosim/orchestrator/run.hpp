@@ -1,0 +1,35 @@
+// The orchestrator: reads a scene, starts the partners it names, drives the coupling loop,
+// checkpoints, and stops everything cleanly on any fault.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "cosim/common/scene_schema.hpp"
+
+namespace cosim::orchestrator {
+
+// Process exit codes of cosim.
+enum RunExit : int {
+  kRunDone = 0,
+  kRunFailed = 1,         // unexpected error (I/O, internal)
+  kRunBadScene = 2,       // the scene was refused; no process was started
+  kRunPartnerFault = 3,   // a partner died, hung, refused or reported an error
+  kRunBadCheckpoint = 4,  // the restart manifest or a checkpoint file was refused
+  kRunInterrupted = 130,  // SIGINT/SIGTERM: stopped after a final checkpoint
+};
+
+struct RunOptions {
+  std::string scene_path;                     // the scene to run (unused with restart)
+  std::optional<std::string> restart_manifest;  // resume from this checkpoint manifest
+  std::optional<std::uint64_t> stop_at_step;  // stop (with a checkpoint) once this many steps are done
+  std::optional<std::string> output_directory;  // overrides output.directory
+};
+
+// The schema of a whole scene with the built-in fluid and solid sections.
+scene::Key full_scene_schema();
+
+int run(const RunOptions& options);
+
+}  // namespace cosim::orchestrator

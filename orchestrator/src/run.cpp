@@ -1,0 +1,600 @@
+#include "cosim/orchestrator/run.hpp"
+
+#include <google/protobuf/util/message_differencer.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <random>
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "cosim/common/hdf5_io.hpp"
+#include "cosim/common/scene.hpp"
+#include "cosim/common/scene_sections.hpp"
+#include "cosim/dem/scene_schema.hpp"
+#include "cosim/isph/scene_schema.hpp"
+#include "cosim/orchestrator/checkpoint.hpp"
+#include "cosim/orchestrator/partner_link.hpp"
+#include "cosim/orchestrator/reporting.hpp"
+#include "cosim/protocol/validate.hpp"
+
+namespace cosim::orchestrator {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+scene::Key full_scene_schema() {
+  return scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema());
+}
+
+namespace {
+
+// Set from the signal handler: the loop finishes the step, checkpoints and stops.
+std::atomic<int> pending_signal{0};
+extern "C" void on_stop_signal(int signal_number) { pending_signal = signal_number; }
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string random_hex(std::size_t bytes) {
+  std::ifstream urandom("/dev/urandom", std::ios::binary);
+  std::string raw(bytes, '\0');
+  if (!urandom.read(raw.data(), static_cast<std::streamsize>(bytes))) {
+    throw std::runtime_error("cannot read /dev/urandom for the session token");
+  }
+  static const char* digits = "0123456789abcdef";
+  std::string hex;
+  for (unsigned char c : raw) {
+    hex += digits[c >> 4];
+    hex += digits[c & 15];
+  }
+  return hex;
+}
+
+// Private folder for the ipc sockets and key files: mode 0700, removed when the run ends.
+// It lives under $XDG_RUNTIME_DIR or /tmp because Unix socket paths are limited to 107 bytes.
+class PrivateFolder {
+ public:
+  PrivateFolder() {
+    const char* base = std::getenv("XDG_RUNTIME_DIR");
+    std::string pattern = std::string(base && *base ? base : "/tmp") + "/cosim-XXXXXX";
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a private folder " + pattern);
+    path_ = pattern;
+    chmod(path_.c_str(), S_IRWXU);
+  }
+  ~PrivateFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  PrivateFolder(const PrivateFolder&) = delete;
+  PrivateFolder& operator=(const PrivateFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+v1::SolidForces zero_forces(const v1::SolidState& solids) {
+  v1::SolidForces forces;
+  forces.set_dimension(solids.dimension());
+  *forces.mutable_ids() = solids.ids();
+  forces.mutable_fx()->Resize(solids.ids_size(), 0.0);
+  forces.mutable_fy()->Resize(solids.ids_size(), 0.0);
+  if (solids.dimension() == 3) forces.mutable_fz()->Resize(solids.ids_size(), 0.0);
+  return forces;
+}
+
+std::string join(const google::protobuf::RepeatedPtrField<std::string>& items) {
+  std::string text;
+  for (const auto& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text.empty() ? "(none reported)" : text;
+}
+
+class Coupler {
+ public:
+  Coupler(scene::Scene scene, std::string run_dir)
+      : scene_(std::move(scene)),
+        run_dir_(std::move(run_dir)),
+        frames_dir_(run_dir_ + "/frames"),
+        checkpoints_dir_(run_dir_ + "/checkpoints"),
+        token_(random_hex(16)) {
+    const auto& root = scene_.root();
+    t_end_ = root["time"]["end"].as<double>();
+    dt_max_ = root["time"]["dt"].as<double>();
+    dt_min_ = root["time"]["dt_min"].as<double>();
+    adaptive_ = root["time"]["adaptive"].as<bool>();
+    const auto& coupling = root["coupling"];
+    parallel_ = coupling["scheme"].as<std::string>() == "parallel";
+    timeout_ = std::chrono::milliseconds(
+        static_cast<long>(coupling["timeout"].as<double>() * 1000.0));
+    fixed_subcycles_ = coupling["subcycles"].as<std::uint32_t>();
+    max_message_bytes_ = coupling["max_message_bytes"].as<std::size_t>();
+    frame_interval_ = root["output"]["frame_interval"].as<double>();
+    checkpoint_interval_ = root["checkpoint"]["interval"].as<double>();
+    checkpoint_keep_ = root["checkpoint"]["keep"].as<std::size_t>();
+    fs::create_directories(frames_dir_);
+    fs::create_directories(checkpoints_dir_);
+  }
+
+  ~Coupler() { abort_partners("the orchestrator is stopping"); }
+
+  void start_partners() {
+    for (const char* role : {"solid", "fluid"}) {
+      if (scene_.has(role)) start_partner(role);
+      else spdlog::info("no '{}' section in the scene: no {} process is started", role, role);
+    }
+    for (auto* link : links()) link->handshake(token_);
+    for (auto* link : links()) {
+      spdlog::info("{} connected: protocol v{}, version '{}'", link->describe(),
+                   protocol::kProtocolVersion, link->code_version());
+    }
+  }
+
+  void initialize() {
+    const std::string scene_text = scene_.text();
+    if (solid_) {
+      auto request = init_request("solid");
+      const auto reply = solid_->request(std::move(request), v1::Envelope::kInitReply, "Init");
+      solids_ = reply.init_reply().solids();
+      protocol::validate_solid_state(solids_, static_cast<unsigned>(scene_.dimension()));
+      solid_dt_ = reply.init_reply().max_stable_dt();
+      spdlog::info("solid: {} particles; active terms: {}", reply.init_reply().particle_count(),
+                   join(reply.init_reply().active_terms()));
+    } else {
+      solids_.set_dimension(static_cast<std::uint32_t>(scene_.dimension()));
+    }
+    if (fluid_) {
+      auto request = init_request("fluid");
+      *request.mutable_init()->mutable_solids() = solids_;
+      const auto reply = fluid_->request(std::move(request), v1::Envelope::kInitReply, "Init");
+      forces_ = reply.init_reply().forces();
+      protocol::validate_solid_forces(forces_, solids_);
+      fluid_dt_ = reply.init_reply().max_stable_dt();
+      spdlog::info("fluid: {} particles; active terms: {}", reply.init_reply().particle_count(),
+                   join(reply.init_reply().active_terms()));
+    } else {
+      forces_ = zero_forces(solids_);
+    }
+  }
+
+  void restore(const Manifest& manifest) {
+    for (const char* role : {"fluid", "solid"}) {
+      if (scene_.has(role) != (manifest.partners.count(role) > 0)) {
+        throw CheckpointError(std::string("the checkpoint ") + (scene_.has(role) ? "lacks" : "has") +
+                              " a " + role + " file but the scene " +
+                              (scene_.has(role) ? "has" : "has no") + " '" + role + "' section");
+      }
+    }
+    const CouplingData data = read_coupling_data(manifest.coupling.path, manifest.coupling.checksum);
+    for (auto* link : links()) {
+      const auto& file = manifest.partners.at(protocol::role_name(link->role()));
+      v1::Envelope request;
+      auto* r = request.mutable_restore();
+      r->set_path(file.path);
+      r->set_checksum(file.checksum);
+      r->set_step(manifest.step);
+      r->set_time(manifest.time);
+      const auto reply = link->request(std::move(request), v1::Envelope::kRestoreReply, "Restore");
+      if (link->role() == v1::ROLE_SOLID &&
+          !google::protobuf::util::MessageDifferencer::Equals(reply.restore_reply().solids(), data.solids)) {
+        throw CheckpointError("the solid state restored by " + link->describe() +
+                              " from '" + file.path + "' differs from the coupling data in '" +
+                              manifest.coupling.path + "'");
+      }
+    }
+    solids_ = data.solids;
+    forces_ = data.forces;
+    fluid_dt_ = data.fluid_max_dt;
+    solid_dt_ = data.solid_max_dt;
+    step_ = manifest.step;
+    time_ = manifest.time;
+    spdlog::info("restored step {} at t = {} s from the checkpoint", step_, time_);
+  }
+
+  // Returns true when the scene's end time was reached.
+  bool run(std::optional<std::uint64_t> stop_at_step) {
+    MetricsCsv metrics(run_dir_ + "/metrics.csv", step_);
+    Progress progress(Progress::mode_from(scene_.root()["output"]["progress"].as<std::string>()),
+                      time_, t_end_);
+    next_frame_ = next_multiple(frame_interval_);
+    next_checkpoint_ = next_multiple(checkpoint_interval_);
+    bool stopped_early = false;
+    while (!finished()) {
+      if (stop_at_step && step_ >= *stop_at_step) {
+        spdlog::info("stopping after step {} as asked (--stop-at-step)", step_);
+        stopped_early = true;
+        break;
+      }
+      take_step(metrics);
+      progress.update(step_, time_);
+      if (checkpoint_interval_ > 0 && time_ >= next_checkpoint_ - 1e-9 * dt_max_ && !finished()) {
+        checkpoint();
+        next_checkpoint_ = next_multiple(checkpoint_interval_);
+      }
+      if (pending_signal) {
+        progress.finish();
+        spdlog::warn("signal {} received: writing a checkpoint at step {} and stopping",
+                     pending_signal.load(), step_);
+        stopped_early = true;
+        break;
+      }
+    }
+    progress.update(step_, time_, true);
+    progress.finish();
+    checkpoint();
+    return !stopped_early;
+  }
+
+  void shutdown(const std::string& reason) {
+    for (auto* link : links()) link->shutdown(reason);
+    fluid_.reset();
+    solid_.reset();
+  }
+
+  void abort_partners(const std::string& reason) {
+    for (auto* link : links()) link->abort(reason);
+    fluid_.reset();
+    solid_.reset();
+  }
+
+  std::uint64_t step() const { return step_; }
+  double time() const { return time_; }
+
+ private:
+  void start_partner(const std::string& role) {
+    const auto& section = scene_.root()[role];
+    const std::string scene_dir = fs::absolute(scene_.path()).parent_path().string();
+    const std::string program = resolve_executable(section["executable"].as<std::string>(), scene_dir);
+    std::vector<std::string> arguments;
+    for (const auto& a : section["arguments"]) arguments.push_back(a.as<std::string>());
+
+    const auto& coupling = scene_.root()["coupling"];
+    const std::string transport = coupling["transport"].as<std::string>();
+    std::string bind_address;
+    std::optional<protocol::CurveServerConfig> server;
+    std::map<std::string, std::string> env;
+    if (transport == "ipc") {
+      bind_address = "ipc://" + private_.path() + "/" + role + ".sock";
+    } else {
+      const int base_port = coupling["port"].as<int>();
+      const int port = base_port == 0 ? 0 : base_port + (role == "solid" ? 1 : 0);
+      bind_address = "tcp://" + coupling["address"].as<std::string>() + ":" +
+                     (port == 0 ? std::string("*") : std::to_string(port));
+      if (transport == "curve") {
+        server = protocol::CurveServerConfig{protocol::generate_curve_keypair(), ""};
+        const auto client = protocol::generate_curve_keypair();
+        server->allowed_client_public_key = client.public_key;
+        const std::string keyfile = private_.path() + "/" + role + ".keys";
+        {
+          std::ofstream keys(keyfile);
+          keys << server->server.public_key << '\n' << client.public_key << '\n'
+               << client.secret_key << '\n';
+        }
+        chmod(keyfile.c_str(), S_IRUSR | S_IWUSR);
+        env["COSIM_CURVE_KEYFILE"] = keyfile;
+      }
+    }
+    protocol::Channel channel = protocol::Channel::bind(bind_address, max_message_bytes_, server);
+    std::string connect_address = channel.endpoint();
+    // A wildcard bind is reached through loopback by a local partner.
+    if (auto pos = connect_address.find("0.0.0.0"); pos != std::string::npos) {
+      connect_address.replace(pos, 7, "127.0.0.1");
+    }
+    env["COSIM_ROLE"] = role;
+    env["COSIM_ENDPOINT"] = connect_address;
+    env["COSIM_SESSION_TOKEN"] = token_;
+    env["COSIM_TIMEOUT_S"] = std::to_string(timeout_.count() / 1000.0);
+    env["COSIM_MAX_MESSAGE_BYTES"] = std::to_string(max_message_bytes_);
+    if (const int threads = section["threads"].as<int>(); threads > 0) {
+      env["OMP_NUM_THREADS"] = std::to_string(threads);
+    }
+    PartnerProcess process = PartnerProcess::start(program, arguments, env);
+    spdlog::info("started {} partner {} (pid {}) on {}", role, program, process.pid(), connect_address);
+    auto& slot = role == "fluid" ? fluid_ : solid_;
+    slot.emplace(role == "fluid" ? v1::ROLE_FLUID : v1::ROLE_SOLID, program, std::move(channel),
+                 std::move(process), timeout_);
+  }
+
+  v1::Envelope init_request(const std::string& role) const {
+    v1::Envelope envelope;
+    auto* init = envelope.mutable_init();
+    init->set_scene_path(fs::absolute(scene_.path()).string());
+    init->set_scene_yaml(scene_.text());
+    init->set_output_dir(fs::absolute(frames_dir_).string());
+    init->set_threads(scene_.root()[role]["threads"].as<std::uint32_t>());
+    return envelope;
+  }
+
+  std::vector<PartnerLink*> links() {
+    std::vector<PartnerLink*> out;
+    if (fluid_) out.push_back(&*fluid_);
+    if (solid_) out.push_back(&*solid_);
+    return out;
+  }
+
+  bool finished() const { return time_ >= t_end_ - 1e-9 * dt_max_; }
+
+  double next_multiple(double interval) const {
+    if (interval <= 0) return std::numeric_limits<double>::infinity();
+    return (std::floor(time_ / interval + 1e-9) + 1.0) * interval;
+  }
+
+  double choose_dt() const {
+    double dt = dt_max_;
+    if (fluid_dt_ < dt * (1.0 - 1e-12)) {
+      if (!adaptive_) {
+        throw std::runtime_error("the fluid partner needs a step of at most " +
+                                 std::to_string(fluid_dt_) + " s for stability but time.dt is " +
+                                 std::to_string(dt_max_) + " s and time.adaptive is false");
+      }
+      dt = fluid_dt_;
+    }
+    if (dt < dt_min_) {
+      throw std::runtime_error("the fluid partner needs a step of " + std::to_string(dt) +
+                               " s, below time.dt_min = " + std::to_string(dt_min_) +
+                               " s: the run is stopped rather than continued on a collapsing step");
+    }
+    return std::min(dt, t_end_ - time_);
+  }
+
+  std::uint32_t choose_subcycles(double dt) const {
+    if (fixed_subcycles_ > 0) return fixed_subcycles_;
+    if (!std::isfinite(solid_dt_) || solid_dt_ <= 0) return 1;
+    return static_cast<std::uint32_t>(std::max(1.0, std::ceil(dt / solid_dt_ * (1.0 - 1e-12))));
+  }
+
+  void take_step(MetricsCsv& metrics) {
+    const auto step_start = Clock::now();
+    const double dt = choose_dt();
+    const std::uint32_t subcycles = choose_subcycles(dt);
+    const bool last = time_ + dt >= t_end_ - 1e-9 * dt_max_;
+    const bool frame = last || time_ + dt >= next_frame_ - 1e-9 * dt;
+    v1::Envelope request;
+    auto* a = request.mutable_advance();
+    a->set_step(step_);
+    a->set_time(time_);
+    a->set_dt(dt);
+    a->set_subcycles(subcycles);
+    a->set_write_frame(frame);
+
+    StepTimings timings;
+    std::optional<v1::AdvanceReply> fluid_reply, solid_reply;
+    auto fluid_request = [&] {
+      v1::Envelope r = request;
+      *r.mutable_advance()->mutable_solids() = solids_;
+      fluid_->send(std::move(r));
+    };
+    auto fluid_answer = [&] {
+      fluid_reply = fluid_->await(v1::Envelope::kAdvanceReply, "Advance").advance_reply();
+      protocol::validate_solid_forces(fluid_reply->forces(), solids_);
+    };
+    auto solid_request = [&](const v1::SolidForces& forces) {
+      v1::Envelope r = request;
+      *r.mutable_advance()->mutable_forces() = forces;
+      solid_->send(std::move(r));
+    };
+    auto solid_answer = [&] {
+      solid_reply = solid_->await(v1::Envelope::kAdvanceReply, "Advance").advance_reply();
+      protocol::validate_solid_state(solid_reply->solids(), static_cast<unsigned>(scene_.dimension()));
+    };
+    try {
+      if (parallel_) {
+        // Both at once; the solid uses the forces of the previous step.
+        if (fluid_) fluid_request();
+        if (solid_) solid_request(forces_);
+        if (fluid_) fluid_answer();
+        if (solid_) solid_answer();
+      } else {
+        if (fluid_) {
+          fluid_request();
+          fluid_answer();
+        }
+        if (solid_) {
+          solid_request(fluid_ ? fluid_reply->forces() : forces_);
+          solid_answer();
+        }
+      }
+    } catch (const protocol::ProtocolError& e) {
+      throw PartnerFault(std::string("a partner sent invalid coupling data at step ") +
+                         std::to_string(step_) + ": " + e.what());
+    }
+    if (fluid_reply) {
+      forces_ = fluid_reply->forces();
+      fluid_dt_ = fluid_reply->max_stable_dt();
+      timings.fluid = fluid_reply->compute_seconds();
+    }
+    if (solid_reply) {
+      solids_ = solid_reply->solids();
+      solid_dt_ = solid_reply->max_stable_dt();
+      timings.solid = solid_reply->compute_seconds();
+      if (!fluid_) forces_ = zero_forces(solids_);
+    }
+    timings.step = seconds_since(step_start);
+    const double computing = parallel_ ? std::max(timings.fluid, timings.solid)
+                                       : timings.fluid + timings.solid;
+    timings.exchange = std::max(0.0, timings.step - computing);
+    metrics.row(step_, time_ + dt, dt, subcycles, timings,
+                fluid_reply ? &fluid_reply->stats() : nullptr,
+                solid_reply ? &solid_reply->stats() : nullptr);
+    for (auto* link : links()) link->set_last_completed(step_, true);
+    time_ += dt;
+    ++step_;
+    if (frame && frame_interval_ > 0) next_frame_ = next_multiple(frame_interval_);
+  }
+
+  void checkpoint() {
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%09llu", static_cast<unsigned long long>(step_));
+    const std::string folder = checkpoints_dir_ + "/" + name;
+    fs::create_directories(folder);
+    Manifest manifest;
+    manifest.step = step_;
+    manifest.time = time_;
+    manifest.scene_path = fs::absolute(run_dir_ + "/scene.yaml").string();
+    manifest.scene_checksum = io::file_checksum(manifest.scene_path);
+    for (auto* link : links()) {
+      const std::string role = protocol::role_name(link->role());
+      v1::Envelope request;
+      request.mutable_checkpoint()->set_step(step_);
+      request.mutable_checkpoint()->set_time(time_);
+      request.mutable_checkpoint()->set_path(fs::absolute(folder + "/" + role + ".h5").string());
+      link->send(std::move(request));
+    }
+    for (auto* link : links()) {
+      const auto reply = link->await(v1::Envelope::kCheckpointReply, "Checkpoint").checkpoint_reply();
+      const std::string actual = fs::exists(reply.path()) ? io::file_checksum(reply.path()) : "missing";
+      if (actual != reply.checksum()) {
+        throw PartnerFault(link->describe() + " reported checkpoint '" + reply.path() +
+                           "' with checksum " + reply.checksum() + " but the file has " + actual);
+      }
+      manifest.partners[protocol::role_name(link->role())] = {reply.path(), reply.checksum(),
+                                                              link->code_name()};
+    }
+    CouplingData data{fluid_dt_, solid_dt_, solids_, forces_};
+    manifest.coupling.path = fs::absolute(folder + "/coupling.h5").string();
+    manifest.coupling.checksum = write_coupling_data(manifest.coupling.path, data);
+    write_manifest(manifest, folder);
+    // latest.yaml is written last: it only ever names a complete checkpoint.
+    write_manifest(manifest, checkpoints_dir_, "latest.yaml");
+    spdlog::info("checkpoint at step {} (t = {} s): {}/manifest.yaml", step_, time_, folder);
+    prune_checkpoints();
+  }
+
+  void prune_checkpoints() {
+    std::vector<fs::path> folders;
+    for (const auto& entry : fs::directory_iterator(checkpoints_dir_)) {
+      if (entry.is_directory() && entry.path().filename().string().rfind("step_", 0) == 0) {
+        folders.push_back(entry.path());
+      }
+    }
+    std::sort(folders.begin(), folders.end());
+    while (folders.size() > checkpoint_keep_) {
+      fs::remove_all(folders.front());
+      folders.erase(folders.begin());
+    }
+  }
+
+  scene::Scene scene_;
+  std::string run_dir_, frames_dir_, checkpoints_dir_;
+  std::string token_;
+  PrivateFolder private_;
+  std::optional<PartnerLink> fluid_, solid_;
+  v1::SolidState solids_;
+  v1::SolidForces forces_;
+  double fluid_dt_ = std::numeric_limits<double>::infinity();
+  double solid_dt_ = std::numeric_limits<double>::infinity();
+  std::uint64_t step_ = 0;
+  double time_ = 0.0;
+  double t_end_ = 0, dt_max_ = 0, dt_min_ = 0;
+  bool adaptive_ = true;
+  bool parallel_ = false;
+  std::chrono::milliseconds timeout_{60000};
+  std::uint32_t fixed_subcycles_ = 0;
+  std::size_t max_message_bytes_ = protocol::kDefaultMaxMessageBytes;
+  double frame_interval_ = 0, checkpoint_interval_ = 0;
+  std::size_t checkpoint_keep_ = 2;
+  double next_frame_ = 0, next_checkpoint_ = 0;
+};
+
+void setup_logging(const std::string& log_path) {
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  std::vector<spdlog::sink_ptr> sinks{console};
+  if (!log_path.empty()) {
+    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_path, false));
+  }
+  auto logger = std::make_shared<spdlog::logger>("cosim", sinks.begin(), sinks.end());
+  logger->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+}
+
+}  // namespace
+
+int run(const RunOptions& options) {
+  setup_logging("");
+  std::string scene_path = options.scene_path;
+  std::optional<Manifest> manifest;
+  try {
+    if (options.restart_manifest) {
+      manifest = read_manifest(*options.restart_manifest);
+      scene_path = manifest->scene_path;
+    }
+  } catch (const CheckpointError& e) {
+    spdlog::error("restart refused: {}", e.what());
+    return kRunBadCheckpoint;
+  } catch (const io::IoError& e) {
+    spdlog::error("restart refused: {}", e.what());
+    return kRunBadCheckpoint;
+  }
+
+  std::optional<scene::Scene> scene;
+  try {
+    scene.emplace(scene::Scene::load(scene_path, full_scene_schema()));
+  } catch (const scene::SceneError& e) {
+    for (const auto& issue : e.issues()) spdlog::error("{}", issue.format());
+    spdlog::error("the scene was refused ({} problem{}); no partner was started", e.issues().size(),
+                  e.issues().size() == 1 ? "" : "s");
+    return kRunBadScene;
+  }
+
+  std::string run_dir;
+  if (manifest) {
+    run_dir = fs::path(scene_path).parent_path().string();
+  } else {
+    run_dir = options.output_directory.value_or(scene->root()["output"]["directory"].as<std::string>());
+    if (run_dir.empty()) run_dir = "runs/" + fs::path(scene_path).stem().string();
+    fs::create_directories(run_dir);
+    // The run keeps its own copy: a restart must see the scene the run started with.
+    if (fs::absolute(scene_path) != fs::absolute(run_dir + "/scene.yaml")) {
+      fs::copy_file(scene_path, run_dir + "/scene.yaml", fs::copy_options::overwrite_existing);
+    }
+  }
+  setup_logging(run_dir + "/cosim.log");
+  spdlog::info("cosim {}: scene {} ({}D), run folder {}", COSIM_VERSION, scene_path,
+               scene->dimension(), run_dir);
+
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
+  std::optional<Coupler> coupler;
+  try {
+    coupler.emplace(std::move(*scene), run_dir);
+    coupler->start_partners();
+    coupler->initialize();
+    if (manifest) coupler->restore(*manifest);
+    const bool complete = coupler->run(options.stop_at_step);
+    coupler->shutdown(complete ? "end of run" : "stopped");
+    if (pending_signal) return kRunInterrupted;
+    spdlog::info("{} after step {} at t = {} s", complete ? "run complete" : "run stopped",
+                 coupler->step(), coupler->time());
+    return kRunDone;
+  } catch (const PartnerFault& e) {
+    spdlog::error("{}", e.what());
+    if (coupler) coupler->abort_partners(e.what());
+    spdlog::error("the run stopped; the last complete checkpoint is named in {}/checkpoints/latest.yaml",
+                  run_dir);
+    return kRunPartnerFault;
+  } catch (const CheckpointError& e) {
+    spdlog::error("restart refused: {}", e.what());
+    return kRunBadCheckpoint;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    if (coupler) coupler->abort_partners(e.what());
+    return kRunFailed;
+  }
+}
+
+}  // namespace cosim::orchestrator

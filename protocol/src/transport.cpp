@@ -1,0 +1,188 @@
+#include "cosim/protocol/transport.hpp"
+
+#include <atomic>
+#include <cstring>
+#include <thread>
+#include <zmq.hpp>
+
+namespace cosim::protocol {
+namespace {
+
+constexpr auto kPollSlice = std::chrono::milliseconds(50);
+
+// ZeroMQ's authentication protocol (RFC 27): the library asks this handler, over an inproc
+// socket of the same context, whether a CURVE client may connect. Only the one client key
+// the orchestrator generated for this partner is let in.
+class ZapAuthenticator {
+ public:
+  ZapAuthenticator(zmq::context_t& context, std::string allowed_client_z85)
+      : socket_(context, zmq::socket_type::rep), allowed_(std::move(allowed_client_z85)) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.bind("inproc://zeromq.zap.01");
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~ZapAuthenticator() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void serve() {
+    std::uint8_t allowed_raw[32];
+    zmq_z85_decode(allowed_raw, allowed_.c_str());
+    while (!stop_) {
+      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+      zmq::poll(&item, 1, kPollSlice);
+      if (!(item.revents & ZMQ_POLLIN)) continue;
+      std::vector<zmq::message_t> frames;
+      zmq::message_t frame;
+      do {
+        if (!socket_.recv(frame)) break;
+        frames.emplace_back(std::move(frame));
+        frame = zmq::message_t();
+      } while (socket_.get(zmq::sockopt::rcvmore));
+      // version, request id, domain, address, identity, mechanism, credentials...
+      const bool well_formed = frames.size() >= 7;
+      const bool accepted = well_formed && frames[5].to_string() == "CURVE" &&
+                            frames[6].size() == 32 &&
+                            std::memcmp(frames[6].data(), allowed_raw, 32) == 0;
+      const std::string request_id = well_formed ? frames[1].to_string() : std::string();
+      socket_.send(zmq::buffer(std::string("1.0")), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(request_id), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string(accepted ? "200" : "400")),
+                   zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string(accepted ? "OK" : "client key not allowed")),
+                   zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string("cosim-partner")), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string()), zmq::send_flags::none);
+    }
+  }
+
+  zmq::socket_t socket_;
+  std::string allowed_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace
+
+CurveKeyPair generate_curve_keypair() {
+  char public_key[41];
+  char secret_key[41];
+  if (zmq_curve_keypair(public_key, secret_key) != 0) {
+    throw ProtocolError(v1::Error::CODE_INTERNAL,
+                        "this ZeroMQ build has no CURVE support (libzmq without libsodium)");
+  }
+  return {public_key, secret_key};
+}
+
+struct Channel::Impl {
+  zmq::context_t context{1};
+  std::unique_ptr<ZapAuthenticator> authenticator;  // before socket: outlives no socket use
+  zmq::socket_t socket;
+  std::string endpoint;
+  std::size_t max_bytes = kDefaultMaxMessageBytes;
+  std::uint64_t sequence = 0;
+
+  void configure(std::size_t max_message_bytes) {
+    max_bytes = max_message_bytes;
+    socket = zmq::socket_t(context, zmq::socket_type::dealer);
+    // Long enough to flush a last Error or ShutdownReply, short enough not to hang on a dead peer.
+    socket.set(zmq::sockopt::linger, 500);
+    // ZeroMQ drops a peer whose frame exceeds this, so an oversized message cannot exhaust
+    // memory; decode() repeats the check for transports that do not enforce it.
+    socket.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(max_message_bytes));
+  }
+};
+
+Channel::Channel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Channel::Channel(Channel&&) noexcept = default;
+Channel& Channel::operator=(Channel&&) noexcept = default;
+Channel::~Channel() {
+  if (impl_) {
+    impl_->socket.close();
+    impl_->authenticator.reset();
+  }
+}
+
+Channel Channel::bind(const std::string& endpoint, std::size_t max_message_bytes,
+                      const std::optional<CurveServerConfig>& curve) {
+  auto impl = std::make_unique<Impl>();
+  if (curve) {
+    impl->authenticator =
+        std::make_unique<ZapAuthenticator>(impl->context, curve->allowed_client_public_key);
+  }
+  impl->configure(max_message_bytes);
+  if (curve) {
+    impl->socket.set(zmq::sockopt::curve_server, true);
+    impl->socket.set(zmq::sockopt::curve_secretkey, curve->server.secret_key);
+    impl->socket.set(zmq::sockopt::zap_domain, "cosim");
+  }
+  try {
+    impl->socket.bind(endpoint);
+  } catch (const zmq::error_t& e) {
+    throw ProtocolError(v1::Error::CODE_IO,
+                        "cannot bind coupling socket '" + endpoint + "': " + e.what());
+  }
+  impl->endpoint = impl->socket.get(zmq::sockopt::last_endpoint);
+  return Channel(std::move(impl));
+}
+
+Channel Channel::connect(const std::string& endpoint, std::size_t max_message_bytes,
+                         const std::optional<CurveClientConfig>& curve) {
+  auto impl = std::make_unique<Impl>();
+  impl->configure(max_message_bytes);
+  if (curve) {
+    impl->socket.set(zmq::sockopt::curve_serverkey, curve->server_public_key);
+    impl->socket.set(zmq::sockopt::curve_publickey, curve->client.public_key);
+    impl->socket.set(zmq::sockopt::curve_secretkey, curve->client.secret_key);
+  }
+  try {
+    impl->socket.connect(endpoint);
+  } catch (const zmq::error_t& e) {
+    throw ProtocolError(v1::Error::CODE_IO,
+                        "cannot connect to coupling socket '" + endpoint + "': " + e.what());
+  }
+  impl->endpoint = endpoint;
+  return Channel(std::move(impl));
+}
+
+const std::string& Channel::endpoint() const { return impl_->endpoint; }
+
+void Channel::send(v1::Envelope envelope, std::chrono::milliseconds timeout) {
+  envelope.set_sequence(++impl_->sequence);
+  const std::string bytes = encode(std::move(envelope));
+  impl_->socket.set(zmq::sockopt::sndtimeo, static_cast<int>(timeout.count()));
+  if (!impl_->socket.send(zmq::buffer(bytes), zmq::send_flags::none)) {
+    throw ProtocolError(v1::Error::CODE_IO, "could not send a message on '" + impl_->endpoint +
+                                                "' within " + std::to_string(timeout.count()) +
+                                                " ms (no peer connected)");
+  }
+}
+
+void Channel::send_raw(const std::string& bytes) {
+  impl_->socket.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+}
+
+std::optional<v1::Envelope> Channel::receive(std::chrono::milliseconds timeout,
+                                             const WaitCheck& check) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return std::nullopt;
+    const auto slice = std::min<std::chrono::milliseconds>(
+        kPollSlice, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
+                        std::chrono::milliseconds(1));
+    zmq::pollitem_t item{impl_->socket.handle(), 0, ZMQ_POLLIN, 0};
+    zmq::poll(&item, 1, slice);
+    if (item.revents & ZMQ_POLLIN) {
+      zmq::message_t message;
+      if (impl_->socket.recv(message, zmq::recv_flags::dontwait)) {
+        return decode(message.data(), message.size(), impl_->max_bytes);
+      }
+    }
+    if (check) check();
+  }
+}
+
+}  // namespace cosim::protocol

@@ -1,0 +1,168 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cosim/common/scene.hpp"
+#include "cosim/orchestrator/run.hpp"
+
+using namespace cosim::scene;
+
+namespace {
+
+const char* kValid = R"(dimension: 2
+gravity: [0, -9.81]
+time:
+  end: 0.1
+  dt: 0.001
+fluid:
+  executable: mock_fluid
+  density: 1000
+solid:
+  executable: mock_solid
+  particles:
+    - {id: 1, position: [0.0, 0.5], diameter: 0.01, density: 2500}
+)";
+
+Scene parse(const std::string& text) {
+  return Scene::parse(text, "test.yaml", cosim::orchestrator::full_scene_schema());
+}
+
+// Parses a scene expected to fail and returns its single issue.
+SceneIssue single_issue(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.issues().size(), 1u) << e.what();
+    return e.issues().front();
+  }
+  ADD_FAILURE() << "scene was accepted";
+  return {};
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return text.replace(pos, from.size(), to);
+}
+
+}  // namespace
+
+TEST(Scene, ValidSceneGetsDefaults) {
+  const Scene s = parse(kValid);
+  EXPECT_EQ(s.dimension(), 2);
+  EXPECT_EQ(s.root()["coupling"]["scheme"].as<std::string>(), "serial");
+  EXPECT_DOUBLE_EQ(s.root()["fluid"]["kinematic_viscosity"].as<double>(), 1e-6);
+  EXPECT_DOUBLE_EQ(s.root()["time"]["dt_min"].as<double>(), 1e-9);
+  const auto v = as_vector(s.root()["solid"]["particles"][0]["velocity"]);
+  EXPECT_EQ(v, (std::vector<double>{0.0, 0.0}));
+}
+
+TEST(Scene, UnknownKeySuggestsNearest) {
+  const auto issue = single_issue(replace(kValid, "  density: 1000", "  densty: 1000"));
+  EXPECT_EQ(issue.file, "test.yaml");
+  EXPECT_EQ(issue.line, 8);
+  EXPECT_EQ(issue.key, "fluid.densty");
+  EXPECT_NE(issue.message.find("did you mean 'density'?"), std::string::npos) << issue.message;
+}
+
+TEST(Scene, UnknownTopLevelKey) {
+  const auto issue = single_issue(std::string(kValid) + "coupling_scheme: serial\n");
+  EXPECT_EQ(issue.line, 13);
+  EXPECT_NE(issue.message.find("at the top level"), std::string::npos);
+}
+
+TEST(Scene, WrongType) {
+  const auto issue = single_issue(replace(kValid, "density: 1000", "density: heavy"));
+  EXPECT_EQ(issue.line, 8);
+  EXPECT_EQ(issue.column, 12);
+  EXPECT_EQ(issue.key, "fluid.density");
+  EXPECT_NE(issue.message.find("expected a number, found 'heavy'"), std::string::npos);
+}
+
+TEST(Scene, MissingRequiredValue) {
+  const auto issue = single_issue(replace(kValid, "  dt: 0.001\n", ""));
+  EXPECT_EQ(issue.key, "time.dt");
+  EXPECT_EQ(issue.line, 4);
+  EXPECT_NE(issue.message.find("required key 'dt' is missing"), std::string::npos);
+}
+
+TEST(Scene, NegativeDensity) {
+  const auto issue = single_issue(replace(kValid, "density: 1000", "density: -1000"));
+  EXPECT_EQ(issue.key, "fluid.density");
+  EXPECT_EQ(issue.line, 8);
+  EXPECT_NE(issue.message.find("must be greater than 0 kg/m^3"), std::string::npos) << issue.message;
+}
+
+TEST(Scene, NonPositiveTimeStep) {
+  const auto issue = single_issue(replace(kValid, "dt: 0.001", "dt: 0"));
+  EXPECT_EQ(issue.key, "time.dt");
+  EXPECT_EQ(issue.line, 5);
+}
+
+TEST(Scene, DimensionMustBeTwoOrThree) {
+  const auto issue = single_issue(replace(kValid, "dimension: 2", "dimension: 4"));
+  EXPECT_EQ(issue.key, "dimension");
+  EXPECT_EQ(issue.line, 1);
+  EXPECT_NE(issue.message.find("at most 3"), std::string::npos) << issue.message;
+}
+
+TEST(Scene, VectorLengthFollowsDimension) {
+  const auto issue = single_issue(replace(kValid, "gravity: [0, -9.81]", "gravity: [0, 0, -9.81]"));
+  EXPECT_EQ(issue.key, "gravity");
+  EXPECT_NE(issue.message.find("the scene is 2D"), std::string::npos);
+}
+
+TEST(Scene, BadChoiceSuggests) {
+  const auto issue = single_issue(std::string(kValid) + "coupling:\n  scheme: paralel\n");
+  EXPECT_EQ(issue.key, "coupling.scheme");
+  EXPECT_NE(issue.message.find("did you mean 'parallel'?"), std::string::npos);
+}
+
+TEST(Scene, ListItemsNameTheirIndex) {
+  const auto issue = single_issue(replace(kValid, "diameter: 0.01", "diameter: -0.01"));
+  EXPECT_EQ(issue.key, "solid.particles[0].diameter");
+  EXPECT_EQ(issue.line, 12);
+}
+
+TEST(Scene, DuplicateParticleIds) {
+  const auto issue = single_issue(
+      std::string(kValid) + "    - {id: 1, position: [0.1, 0.5], diameter: 0.01, density: 2500}\n");
+  EXPECT_EQ(issue.key, "solid.particles[1].id");
+  EXPECT_EQ(issue.line, 13);
+}
+
+TEST(Scene, PlainTcpOnlyOnLoopback) {
+  const auto issue = single_issue(std::string(kValid) +
+                                  "coupling:\n  transport: tcp\n  address: 0.0.0.0\n");
+  EXPECT_EQ(issue.key, "coupling.address");
+  EXPECT_NE(issue.message.find("curve"), std::string::npos);
+}
+
+TEST(Scene, InvalidYamlNamesLine) {
+  const auto issue = single_issue("dimension: 2\ntime: [1, 2\n");
+  EXPECT_GE(issue.line, 2);
+  EXPECT_NE(issue.message.find("not valid YAML"), std::string::npos);
+}
+
+TEST(Scene, ReportsAllProblemsAtOnce) {
+  std::string text = replace(kValid, "density: 1000", "density: -1");
+  text = replace(text, "end: 0.1", "ends: 0.1");
+  try {
+    parse(text);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.issues().size(), 3u) << e.what();  // unknown 'ends', missing 'end', density
+  }
+}
+
+TEST(Scene, ReferenceDocumentIsUpToDate) {
+  std::ifstream in(std::string(COSIM_SOURCE_DIR) + "/docs/scenes.md");
+  ASSERT_TRUE(in) << "docs/scenes.md is missing";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string generated = reference_markdown(cosim::orchestrator::full_scene_schema());
+  EXPECT_NE(text.str().find(generated), std::string::npos)
+      << "docs/scenes.md is out of date: regenerate it with `build/bin/cosim --scene-reference "
+         "> docs/scenes.md`";
+}

@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cosim/protocol/validate.hpp"
+
+using namespace cosim::protocol;
+
+namespace {
+
+v1::SolidState state3(int n) {
+  v1::SolidState s;
+  s.set_dimension(3);
+  for (int i = 0; i < n; ++i) {
+    s.add_ids(10 + i);
+    for (auto* a : {s.mutable_x(), s.mutable_y(), s.mutable_z(), s.mutable_vx(), s.mutable_vy(),
+                    s.mutable_vz(), s.mutable_wx(), s.mutable_wy(), s.mutable_wz()}) {
+      a->Add(0.01 * i);
+    }
+    s.add_diameter(0.0027);
+    s.add_density(2500);
+  }
+  return s;
+}
+
+std::string rejection(const v1::SolidState& s, unsigned dim) {
+  try {
+    validate_solid_state(s, dim);
+  } catch (const ProtocolError& e) {
+    EXPECT_EQ(e.code(), v1::Error::CODE_BAD_MESSAGE);
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Validate, AcceptsConsistentState) { EXPECT_EQ(rejection(state3(4), 3), ""); }
+
+TEST(Validate, RejectsWrongDimension) {
+  EXPECT_NE(rejection(state3(2), 2).find("dimension"), std::string::npos);
+}
+
+TEST(Validate, RejectsShortArray) {
+  auto s = state3(4);
+  s.mutable_vy()->RemoveLast();
+  const auto text = rejection(s, 3);
+  EXPECT_NE(text.find("SolidState.vy has 3 entries, expected 4"), std::string::npos) << text;
+}
+
+TEST(Validate, RejectsNaNNamingParticle) {
+  auto s = state3(4);
+  s.set_x(2, std::nan(""));
+  const auto text = rejection(s, 3);
+  EXPECT_NE(text.find("particle id 12"), std::string::npos) << text;
+}
+
+TEST(Validate, RejectsNegativeDiameter) {
+  auto s = state3(3);
+  s.set_diameter(1, -1e-3);
+  const auto text = rejection(s, 3);
+  EXPECT_NE(text.find("diameter of particle id 11"), std::string::npos) << text;
+}
+
+TEST(Validate, RejectsDuplicateIds) {
+  auto s = state3(3);
+  s.set_ids(2, 10);
+  EXPECT_NE(rejection(s, 3).find("id 10 twice"), std::string::npos);
+}
+
+TEST(Validate, TwoDimensionalStateHasNoZ) {
+  v1::SolidState s;
+  s.set_dimension(2);
+  s.add_ids(1);
+  s.add_x(0);
+  s.add_y(0);
+  s.add_vx(0);
+  s.add_vy(0);
+  s.add_wz(0);
+  s.add_diameter(1);
+  s.add_density(1);
+  EXPECT_EQ(rejection(s, 2), "");
+  s.add_z(0);
+  EXPECT_NE(rejection(s, 2).find("SolidState.z"), std::string::npos);
+}
+
+TEST(Validate, ForcesMustFollowStateOrder) {
+  const auto s = state3(3);
+  v1::SolidForces f;
+  f.set_dimension(3);
+  for (int i : {0, 2, 1}) {
+    f.add_ids(s.ids(i));
+    f.add_fx(0);
+    f.add_fy(0);
+    f.add_fz(0);
+  }
+  try {
+    validate_solid_forces(f, s);
+    FAIL();
+  } catch (const ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("ids[1] is particle id 12"), std::string::npos) << e.what();
+  }
+}
