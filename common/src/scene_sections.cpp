@@ -114,7 +114,7 @@ Key output_section() {
   return Key::section(
              "output",
              {
-                 Key::string("directory").fallback("").meaning(
+                 Key::string("directory").fallback("\"\"").meaning(
                      "run folder; empty: runs/<scene file name> under the working directory"),
                  Key::number("frame_interval").unit("s").at_least(0).fallback("0").meaning(
                      "simulated time between output frames; 0: first and last frame only"),

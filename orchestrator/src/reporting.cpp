@@ -70,8 +70,14 @@ void MetricsCsv::row(std::uint64_t step, double time, double dt, std::uint32_t s
                 static_cast<unsigned long long>(step), time, dt, subcycles, t.step, t.fluid,
                 t.solid, t.exchange);
   out_ << buffer;
-  for (const auto& c : fluid_columns_) out_ << ',' << lookup(fluid, c);
-  for (const auto& c : solid_columns_) out_ << ',' << lookup(solid, c);
+  for (const auto& c : fluid_columns_) {
+    std::snprintf(buffer, sizeof buffer, ",%.17g", lookup(fluid, c));
+    out_ << buffer;
+  }
+  for (const auto& c : solid_columns_) {
+    std::snprintf(buffer, sizeof buffer, ",%.17g", lookup(solid, c));
+    out_ << buffer;
+  }
   out_ << '\n';
   out_.flush();
 }

@@ -519,7 +519,22 @@ void setup_logging(const std::string& log_path) {
 
 }  // namespace
 
+namespace {
+int run_unguarded(const RunOptions& options);
+}  // namespace
+
 int run(const RunOptions& options) {
+  try {
+    return run_unguarded(options);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kRunFailed;
+  }
+}
+
+namespace {
+
+int run_unguarded(const RunOptions& options) {
   setup_logging("");
   std::string scene_path = options.scene_path;
   std::optional<Manifest> manifest;
@@ -544,6 +559,26 @@ int run(const RunOptions& options) {
     spdlog::error("the scene was refused ({} problem{}); no partner was started", e.issues().size(),
                   e.issues().size() == 1 ? "" : "s");
     return kRunBadScene;
+  }
+
+  // A partner that cannot be found is a scene error: report it before anything starts.
+  {
+    scene::ErrorSink errors(scene_path);
+    const std::string scene_dir = fs::absolute(scene_path).parent_path().string();
+    for (const char* role : {"fluid", "solid"}) {
+      if (!scene->has(role)) continue;
+      const YAML::Node executable = scene->root()[role]["executable"];
+      try {
+        resolve_executable(executable.as<std::string>(), scene_dir);
+      } catch (const std::exception& e) {
+        errors.add(executable.Mark(), std::string(role) + ".executable", e.what());
+      }
+    }
+    if (!errors.empty()) {
+      for (const auto& issue : errors.issues()) spdlog::error("{}", issue.format());
+      spdlog::error("the scene was refused; no partner was started");
+      return kRunBadScene;
+    }
   }
 
   std::string run_dir;
@@ -596,5 +631,7 @@ int run(const RunOptions& options) {
     return kRunFailed;
   }
 }
+
+}  // namespace
 
 }  // namespace cosim::orchestrator

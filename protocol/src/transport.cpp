@@ -1,6 +1,7 @@
 #include "cosim/protocol/transport.hpp"
 
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <thread>
 #include <zmq.hpp>
@@ -153,7 +154,16 @@ void Channel::send(v1::Envelope envelope, std::chrono::milliseconds timeout) {
   envelope.set_sequence(++impl_->sequence);
   const std::string bytes = encode(std::move(envelope));
   impl_->socket.set(zmq::sockopt::sndtimeo, static_cast<int>(timeout.count()));
-  if (!impl_->socket.send(zmq::buffer(bytes), zmq::send_flags::none)) {
+  std::optional<std::size_t> sent;
+  while (true) {
+    try {
+      sent = impl_->socket.send(zmq::buffer(bytes), zmq::send_flags::none);
+      break;
+    } catch (const zmq::error_t& e) {
+      if (e.num() != EINTR) throw;
+    }
+  }
+  if (!sent) {
     throw ProtocolError(v1::Error::CODE_IO, "could not send a message on '" + impl_->endpoint +
                                                 "' within " + std::to_string(timeout.count()) +
                                                 " ms (no peer connected)");
@@ -174,10 +184,16 @@ std::optional<v1::Envelope> Channel::receive(std::chrono::milliseconds timeout,
         kPollSlice, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
                         std::chrono::milliseconds(1));
     zmq::pollitem_t item{impl_->socket.handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(&item, 1, slice);
+    try {
+      zmq::poll(&item, 1, slice);
+    } catch (const zmq::error_t& e) {
+      // A signal (Ctrl-C for a checkpoint-and-stop) interrupts the poll; keep waiting.
+      if (e.num() != EINTR) throw;
+      item.revents = 0;
+    }
     if (item.revents & ZMQ_POLLIN) {
       zmq::message_t message;
-      if (impl_->socket.recv(message, zmq::recv_flags::dontwait)) {
+      if (impl_->socket.recv(message, zmq::recv_flags::dontwait).has_value()) {
         return decode(message.data(), message.size(), impl_->max_bytes);
       }
     }

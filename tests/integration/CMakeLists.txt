@@ -1,1 +1,31 @@
-
+# Tests with real processes: cosim + mock partners, driven by cases.py (one scene per case).
+set(CASES
+  integration_mock_pair_serial
+  integration_mock_pair_parallel
+  integration_mock_pair_3d_subcycles
+  integration_python_fluid
+  integration_tcp_transport
+  integration_curve_transport
+  integration_fluid_only_starts_no_solid
+  integration_solid_only_starts_no_fluid
+  fault_partner_exits
+  fault_partner_hangs
+  fault_wrong_protocol_version
+  fault_wrong_session_token
+  fault_nan_in_solid_state
+  fault_partner_reports_error
+  fault_missing_executable
+  fault_orchestrator_killed
+  fault_interrupted_writes_checkpoint
+  restart_serial_bitwise
+  restart_parallel_bitwise
+  restart_refuses_corrupt_checkpoint
+  restart_refuses_modified_scene
+  scene_cli_refuses_bad_scene)
+foreach(case ${CASES})
+  string(REGEX REPLACE "^([a-z]+)_(.*)$" "\\1.\\2" test_name ${case})
+  add_test(NAME ${test_name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cases.py
+                   ${CMAKE_BINARY_DIR}/bin ${case})
+  set_tests_properties(${test_name} PROPERTIES TIMEOUT 180)
+endforeach()

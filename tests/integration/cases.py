@@ -1,0 +1,353 @@
+#!/usr/bin/python3
+"""Integration, fault, restart and scene tests that start real cosim and partner processes.
+Usage: cases.py BINDIR CASE   (one ctest test per case, see CMakeLists.txt)."""
+import math
+import os
+import signal
+import sys
+import time
+
+import numpy as np
+import yaml
+
+from harness import (SCENES, Failure, Run, check, expect_no_children, expect_readable_checkpoint,
+                     read_h5, same_bits)
+
+G = 9.81
+
+
+def mock_expected(scene_file, lagged):
+    """The mocks' discrete answer, step by step: v += dt (g + F/m) with F = -c v held over the
+    coupling step (from the state at the start of the step, or of the step before when the
+    forces are lagged), and k sub-steps of symplectic Euler for the position."""
+    scene = yaml.safe_load(open(os.path.join(SCENES, scene_file)))
+    dim = scene["dimension"]
+    g = np.array(scene["gravity"], dtype=float)
+    fluid = scene["fluid"]
+    rho_f = float(fluid.get("density", 1000.0))
+    nu = float(fluid.get("kinematic_viscosity", 1e-6))
+    dt = float(scene["time"]["dt"])
+    steps = int(round(scene["time"]["end"] / dt))
+    args = scene["solid"].get("arguments", [])
+    k = math.ceil(dt / float(args[args.index("--max-dt") + 1]) * (1 - 1e-12)) if "--max-dt" in args else 1
+    h = dt / k
+    out = {}
+    for p in scene["solid"]["particles"]:
+        d, rho_s = float(p["diameter"]), float(p["density"])
+        m = rho_s * math.pi * d ** 3 / 6.0
+        c = 3.0 * math.pi * rho_f * nu * d
+        x = np.array(p["position"], dtype=float)
+        v = np.array(p.get("velocity", [0.0] * dim), dtype=float)
+        v_prev = v.copy()
+        impulse = np.zeros(dim)
+        for _ in range(steps):
+            force = -c * (v_prev if lagged else v)
+            v_prev = v.copy()
+            impulse += force * dt
+            for _ in range(k):
+                v = v + h * (g + force / m)
+                x = x + h * v
+        out[p["id"]] = (x, v, m, c, impulse)
+    return out, steps, k
+
+
+def compare_to_mock_physics(run, scene_file, lagged, rtol=1e-12):
+    expected, steps, k = mock_expected(scene_file, lagged)
+    state = run.final_state("solid")
+    names = ["x", "y", "z"]
+    for i, pid in enumerate(state["ids"]):
+        x, v, m, c, _ = expected[int(pid)]
+        for a in range(len(x)):
+            got_x, got_v = state[names[a]][i], state["v" + names[a]][i]
+            check(abs(got_x - x[a]) <= rtol * max(1.0, abs(x[a])),
+                  "particle %d %s = %.17g, expected %.17g" % (pid, names[a], got_x, x[a]))
+            check(abs(got_v - v[a]) <= rtol * max(1e-3, abs(v[a])),
+                  "particle %d v%s = %.17g, expected %.17g" % (pid, names[a], got_v, v[a]))
+    metrics = run.metrics()
+    check(len(metrics) == steps, "metrics.csv has %d rows for %d steps" % (len(metrics), steps))
+    check(np.all(metrics["subcycles"] == k), "subcycles %s, expected %d" %
+          (set(metrics["subcycles"]), k))
+    for column in ("wall_fluid", "wall_solid", "wall_exchange"):
+        check(np.all(metrics[column] >= 0), "metrics column %s has negative times" % column)
+    return expected
+
+
+# ---- integration ----------------------------------------------------------------------------
+
+def integration_mock_pair_serial(bindir):
+    run = Run(bindir, "mock_pair_serial.yaml")
+    run()
+    run.expect_exit(0)
+    expected = compare_to_mock_physics(run, "mock_pair_serial.yaml", lagged=False)
+    # Settled near the Stokes terminal velocity v = m g / c of the discrete model.
+    x, v, m, c, impulse = expected[7]
+    check(abs(v[1] + m * G / c) < 1e-3 * m * G / c, "bead 7 did not reach its terminal velocity")
+    # Action and reaction: the fluid's momentum is minus the total drag impulse on the beads.
+    metrics = run.metrics()
+    total = sum(e[4] for e in expected.values())
+    check(abs(metrics["fluidmomentum_y"][-1] + total[1]) < 1e-12 * abs(total[1]),
+          "fluid momentum %.17g, drag impulse on the solids %.17g" %
+          (metrics["fluidmomentum_y"][-1], total[1]))
+    frames = sorted(f for f in os.listdir(os.path.join(run.run_dir, "frames")) if f.endswith(".h5"))
+    check("solid.xdmf" in os.listdir(os.path.join(run.run_dir, "frames")), "no solid.xdmf")
+    check(len([f for f in frames if f.startswith("solid_")]) == 5,
+          "expected frames at t = 0, 0.05, 0.1, 0.15, 0.2: %s" % frames)
+    run.cleanup()
+
+
+def integration_mock_pair_parallel(bindir):
+    run = Run(bindir, "mock_pair_parallel.yaml")
+    run()
+    run.expect_exit(0)
+    compare_to_mock_physics(run, "mock_pair_parallel.yaml", lagged=True)
+    run.cleanup()
+
+
+def integration_mock_pair_3d_subcycles(bindir):
+    run = Run(bindir, "mock_pair_3d_subcycles.yaml")
+    run()
+    run.expect_exit(0)
+    compare_to_mock_physics(run, "mock_pair_3d_subcycles.yaml", lagged=False)
+    run.cleanup()
+
+
+def _same_as_cpp_pair(bindir, scene_file, rtol):
+    run = Run(bindir, scene_file)
+    run()
+    run.expect_exit(0)
+    compare_to_mock_physics(run, scene_file, lagged=False, rtol=rtol)
+    return run
+
+
+def integration_python_fluid(bindir):
+    run = _same_as_cpp_pair(bindir, "python_fluid.yaml", rtol=1e-12)
+    run.expect_log("fluid partner 'mock_fluid.py'", "Stokes drag (Python)")
+    run.cleanup()
+
+
+def integration_tcp_transport(bindir):
+    run = _same_as_cpp_pair(bindir, "tcp_transport.yaml", rtol=1e-12)
+    run.expect_log("on tcp://127.0.0.1:")
+    run.cleanup()
+
+
+def integration_curve_transport(bindir):
+    run = _same_as_cpp_pair(bindir, "curve_transport.yaml", rtol=1e-12)
+    run.cleanup()
+
+
+def integration_fluid_only_starts_no_solid(bindir):
+    run = Run(bindir, "fluid_only.yaml")
+    run()
+    run.expect_exit(0)
+    run.expect_log("no 'solid' section in the scene: no solid process is started")
+    check("started solid partner" not in run.log, "a solid partner was started")
+    check(len(run.partner_pids()) == 1, "expected exactly one partner process")
+    manifest = yaml.safe_load(open(run.latest_manifest()))
+    check(list(manifest["partners"]) == ["fluid"], "checkpoint names %s" % list(manifest["partners"]))
+    run.cleanup()
+
+
+def integration_solid_only_starts_no_fluid(bindir):
+    run = Run(bindir, "solid_only.yaml")
+    run()
+    run.expect_exit(0)
+    run.expect_log("no 'fluid' section in the scene: no fluid process is started")
+    check(len(run.partner_pids()) == 1, "expected exactly one partner process")
+    state = run.final_state("solid")
+    # Free fall with symplectic Euler: v_n = -g n dt, y_n = y0 - g dt^2 n (n + 1) / 2.
+    n, dt = 100, 0.001
+    check(abs(state["vy"][0] + G * n * dt) < 1e-12, "vy = %r" % state["vy"][0])
+    check(abs(state["y"][0] - (1.0 - G * dt * dt * n * (n + 1) / 2)) < 1e-12, "y = %r" % state["y"][0])
+    run.cleanup()
+
+
+# ---- faults ---------------------------------------------------------------------------------
+
+def _fault(bindir, scene, code, *fragments, within=None):
+    run = Run(bindir, scene)
+    run(timeout=60)
+    run.expect_exit(code)
+    run.expect_log(*fragments)
+    if within is not None:
+        check(run.elapsed < within, "cosim took %.1f s to stop (limit %.1f s)" % (run.elapsed, within))
+    expect_no_children(run.partner_pids())
+    return run
+
+
+def fault_partner_exits(bindir):
+    run = _fault(bindir, "fault_partner_exits.yaml", 3,
+                 "solid partner 'mock_solid'", "exited with status 3",
+                 "during step 5 (last completed step 4)")
+    m = expect_readable_checkpoint(run)
+    check(m["step"] == 4, "latest checkpoint is at step %s, expected 4" % m["step"])
+    run.cleanup()
+
+
+def fault_partner_hangs(bindir):
+    run = _fault(bindir, "fault_partner_hangs.yaml", 3,
+                 "fluid partner 'mock_fluid'", "sent no reply to 'Advance' within 1 s",
+                 "during step 3 (last completed step 2)", within=15)
+    m = expect_readable_checkpoint(run)
+    check(m["step"] == 2, "latest checkpoint is at step %s, expected 2" % m["step"])
+    run.cleanup()
+
+
+def fault_wrong_protocol_version(bindir):
+    run = _fault(bindir, "fault_wrong_version.yaml", 3, "solid partner 'mock_solid'",
+                 "was refused at Hello", "protocol version 99, cosim speaks 1")
+    run.cleanup()
+
+
+def fault_wrong_session_token(bindir):
+    run = _fault(bindir, "fault_wrong_token.yaml", 3, "fluid partner 'mock_fluid'",
+                 "session token does not match")
+    run.cleanup()
+
+
+def fault_nan_in_solid_state(bindir):
+    run = _fault(bindir, "fault_nan_state.yaml", 3, "invalid coupling data at step 2",
+                 "SolidState.vx[0] of particle id 1 is nan")
+    run.cleanup()
+
+
+def fault_partner_reports_error(bindir):
+    run = _fault(bindir, "fault_partner_error.yaml", 3, "fluid partner 'mock_fluid'",
+                 "reported an error: mock failure injected at step 4", "during step 4")
+    run.cleanup()
+
+
+def fault_missing_executable(bindir):
+    run = Run(bindir, "fault_missing_executable.yaml")
+    run(timeout=30)
+    run.expect_exit(2)
+    run.expect_log("solid.executable", "'no_such_solver' was found neither beside cosim")
+    check(not run.partner_pids(), "a partner was started")
+    run.cleanup()
+
+
+def _wait_for(proc_log, pattern, within=20.0):
+    deadline = time.monotonic() + within
+    while time.monotonic() < deadline:
+        if pattern(proc_log()):
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def fault_orchestrator_killed(bindir):
+    """cosim killed with SIGKILL: the kernel takes its partners down with it."""
+    run = Run(bindir, "fault_long_run.yaml")
+    proc = run.start()
+    log_path = os.path.join(run.run_dir, "cosim.log")
+    read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
+    check(_wait_for(read, lambda t: "checkpoint at step" in t), "run did not get going")
+    pids = run.partner_pids(read())
+    proc.kill()
+    proc.wait()
+    expect_no_children(pids)
+    run.cleanup()
+
+
+def fault_interrupted_writes_checkpoint(bindir):
+    """SIGINT: cosim finishes the step, checkpoints, shuts the partners down, exits 130."""
+    run = Run(bindir, "fault_long_run.yaml")
+    proc = run.start()
+    log_path = os.path.join(run.run_dir, "cosim.log")
+    read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
+    check(_wait_for(read, lambda t: "checkpoint at step" in t), "run did not get going")
+    pids = run.partner_pids(read())
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=30)
+    check(proc.returncode == 130, "exit code %d, log:\n%s" % (proc.returncode, err))
+    check("signal 2 received" in err, "log:\n" + err)
+    expect_no_children(pids)
+    m = expect_readable_checkpoint(run)
+    check(m["step"] > 0, "no step in the final checkpoint")
+    run.cleanup()
+
+
+# ---- restart --------------------------------------------------------------------------------
+
+def _restart_bitwise(bindir, scene, stop_at):
+    straight = Run(bindir, scene, "straight")
+    straight()
+    straight.expect_exit(0)
+    split = Run(bindir, scene, "split")
+    split("--stop-at-step", str(stop_at))
+    split.expect_exit(0)
+    split.expect_log("stopping after step %d" % stop_at)
+    split(restart=split.latest_manifest())
+    split.expect_exit(0)
+    split.expect_log("restored step %d" % stop_at)
+    for role in ("fluid", "solid"):
+        a, b = straight.final_state(role), split.final_state(role)
+        same_bits(a, b, role + " final checkpoint")
+    for name in sorted(os.listdir(os.path.join(straight.run_dir, "frames"))):
+        if name.endswith(".h5"):
+            same_bits(read_h5(os.path.join(straight.run_dir, "frames", name)),
+                      read_h5(os.path.join(split.run_dir, "frames", name)), "frame " + name)
+    ma, mb = straight.metrics(), split.metrics()
+    check(len(ma) == len(mb) and np.array_equal(ma["time"], mb["time"]),
+          "metrics.csv rows differ after the restart")
+    straight.cleanup()
+    split.cleanup()
+
+
+def restart_serial_bitwise(bindir):
+    _restart_bitwise(bindir, "mock_pair_serial.yaml", 77)
+
+
+def restart_parallel_bitwise(bindir):
+    """The lagged forces are coupling data in flight: they must survive the restart."""
+    _restart_bitwise(bindir, "mock_pair_parallel.yaml", 77)
+
+
+def restart_refuses_corrupt_checkpoint(bindir):
+    run = Run(bindir, "mock_pair_serial.yaml")
+    run("--stop-at-step", "20")
+    run.expect_exit(0)
+    manifest = yaml.safe_load(open(run.latest_manifest()))
+    solid = os.path.join(os.path.dirname(run.latest_manifest()), manifest["partners"]["solid"]["file"])
+    with open(solid, "r+b") as f:
+        f.seek(-16, os.SEEK_END)
+        f.write(b"\x00corrupted\x00")
+    run(restart=run.latest_manifest())
+    run.expect_exit(4)
+    run.expect_log("restart refused", os.path.realpath(solid).split("/run/")[-1], "checksum")
+    check(not run.partner_pids(), "a partner was started for a corrupt checkpoint")
+    run.cleanup()
+
+
+def restart_refuses_modified_scene(bindir):
+    run = Run(bindir, "mock_pair_serial.yaml")
+    run("--stop-at-step", "20")
+    run.expect_exit(0)
+    with open(os.path.join(run.run_dir, "scene.yaml"), "a") as f:
+        f.write("# edited after the checkpoint\n")
+    run(restart=run.latest_manifest())
+    run.expect_exit(4)
+    run.expect_log("the scene", "scene.yaml", "checksum")
+    run.cleanup()
+
+
+# ---- scene ----------------------------------------------------------------------------------
+
+def scene_cli_refuses_bad_scene(bindir):
+    run = Run(bindir, "bad_scene_typo.yaml")
+    run()
+    run.expect_exit(2)
+    run.expect_log("bad_scene_typo.yaml:7:3: key 'fluid.viscosity': unknown key 'viscosity'",
+                   "no partner was started")
+    check(not os.path.exists(run.run_dir), "a run folder was created for a refused scene")
+    run.cleanup()
+
+
+if __name__ == "__main__":
+    bindir, case = sys.argv[1], sys.argv[2]
+    try:
+        globals()[case](bindir)
+    except Failure as e:
+        print("FAILED: %s\n%s" % (case, e), file=sys.stderr)
+        sys.exit(1)
+    print("passed: " + case)

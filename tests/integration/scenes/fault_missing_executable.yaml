@@ -1,0 +1,15 @@
+# The solid executable does not exist.
+dimension: 2
+gravity: [0, -9.81]
+time: {end: 1000.0, dt: 0.001}
+fluid:
+  executable: mock_fluid
+  arguments: []
+solid:
+  executable: no_such_solver
+  arguments: []
+  particles:
+    - {id: 1, position: [0, 1], diameter: 0.01, density: 2500}
+coupling: {timeout: 20}
+output: {progress: off}
+checkpoint: {interval: 0.002}

@@ -1,0 +1,15 @@
+# The solid partner exits at step 5 (after checkpoints at steps 2 and 4).
+dimension: 2
+gravity: [0, -9.81]
+time: {end: 1.0, dt: 0.001}
+fluid:
+  executable: mock_fluid
+  arguments: []
+solid:
+  executable: mock_solid
+  arguments: [--exit-at-step, "5"]
+  particles:
+    - {id: 1, position: [0, 1], diameter: 0.01, density: 2500}
+coupling: {timeout: 20}
+output: {progress: off}
+checkpoint: {interval: 0.002}
