@@ -118,9 +118,10 @@ void write_section(const Key& section, const std::string& path, std::ostringstre
   out << "| key | type | unit | default | range | meaning |\n";
   out << "|---|---|---|---|---|---|\n";
   for (const auto& key : section.children) {
-    const std::string fallback = key.is_required ? "required"
-                                 : key.default_text.empty() ? "(none)"
-                                                            : "`" + key.default_text + "`";
+    std::string fallback = key.is_required ? "required" : "`" + key.default_text + "`";
+    if (!key.is_required && key.default_text.empty()) {
+      fallback = key.type == Type::Section ? "optional" : "(none)";
+    }
     out << "| `" << key.name << "` | " << escape_cell(type_name(key)) << " | "
         << (key.unit_text.empty() ? "-" : key.unit_text) << " | " << escape_cell(fallback)
         << " | " << escape_cell(range_text(key)) << " | " << escape_cell(key.meaning_text)
