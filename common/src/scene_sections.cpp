@@ -68,6 +68,32 @@ Key geometry_section() {
                               })
                      .meaning("Closed rectangular tank: fixed walls on every side of the box.")
                      .checked(box_check),
+                 Key::section_list(
+                     "planes",
+                     {
+                         Key::vector("point").unit("m").required().meaning("a point of the plane"),
+                         Key::vector("normal").required().meaning(
+                             "normal pointing into the domain (normalized by cosim)"),
+                     })
+                     .fallback("[]")
+                     .meaning("extra infinite walls, e.g. an incline")
+                     .checked([](const YAML::Node& node, const std::string& path, ErrorSink& errors) {
+                       double norm2 = 0;
+                       for (double c : as_vector(node["normal"])) norm2 += c * c;
+                       if (norm2 == 0) errors.add(node["normal"].Mark(), path + ".normal", "is the zero vector");
+                     }),
+                 Key::section("gate",
+                              {
+                                  Key::vector("min").unit("m").required().meaning("lower corner at t = 0"),
+                                  Key::vector("max").unit("m").required().meaning("upper corner at t = 0"),
+                                  Key::vector("velocity").unit("m/s").fallback("0").meaning(
+                                      "constant velocity once moving (the paper pulls it up at 0.68 m/s)"),
+                                  Key::number("start_time").unit("s").at_least(0).fallback("0").meaning(
+                                      "when the gate starts to move"),
+                              })
+                     .meaning("A solid box wall that translates at a prescribed velocity: the gate "
+                              "holding the column of a dam break.")
+                     .checked(box_check),
              })
       .meaning("Walls shared by both solvers.");
 }

@@ -138,6 +138,7 @@ std::string write_coupling_data(const std::string& path, const CouplingData& d) 
   io::StateWriter file(path);
   file.attribute("fluid_max_dt", d.fluid_max_dt);
   file.attribute("solid_max_dt", d.solid_max_dt);
+  file.attribute("time_compensation", d.time_compensation);
   file.attribute("dimension", static_cast<std::int64_t>(d.solids.dimension()));
   const auto& s = d.solids;
   file.put("solids/ids", std::vector<std::uint64_t>(s.ids().begin(), s.ids().end()));
@@ -165,6 +166,7 @@ CouplingData read_coupling_data(const std::string& path, const std::string& chec
   CouplingData d;
   d.fluid_max_dt = file.number("fluid_max_dt");
   d.solid_max_dt = file.number("solid_max_dt");
+  d.time_compensation = file.number("time_compensation");
   const auto dimension = static_cast<std::uint32_t>(file.integer("dimension"));
   auto& s = d.solids;
   s.set_dimension(dimension);

@@ -197,6 +197,7 @@ class Coupler {
     solid_dt_ = data.solid_max_dt;
     step_ = manifest.step;
     time_ = manifest.time;
+    time_compensation_ = data.time_compensation;
     spdlog::info("restored step {} at t = {} s from the checkpoint", step_, time_);
   }
 
@@ -426,7 +427,11 @@ class Coupler {
                 fluid_reply ? &fluid_reply->stats() : nullptr,
                 solid_reply ? &solid_reply->stats() : nullptr);
     for (auto* link : links()) link->set_last_completed(step_, true);
-    time_ += dt;
+    // Compensated (Kahan) sum: 10^6 steps of 1e-4 s end at 100 s, not 99.99999999x s.
+    const double increment = dt - time_compensation_;
+    const double sum = time_ + increment;
+    time_compensation_ = (sum - time_) - increment;
+    time_ = sum;
     ++step_;
     if (frame && frame_interval_ > 0) next_frame_ = next_multiple(frame_interval_);
   }
@@ -459,7 +464,7 @@ class Coupler {
       manifest.partners[protocol::role_name(link->role())] = {reply.path(), reply.checksum(),
                                                               link->code_name()};
     }
-    CouplingData data{fluid_dt_, solid_dt_, solids_, forces_};
+    CouplingData data{fluid_dt_, solid_dt_, time_compensation_, solids_, forces_};
     manifest.coupling.path = fs::absolute(folder + "/coupling.h5").string();
     manifest.coupling.checksum = write_coupling_data(manifest.coupling.path, data);
     write_manifest(manifest, folder);
@@ -494,6 +499,7 @@ class Coupler {
   double solid_dt_ = std::numeric_limits<double>::infinity();
   std::uint64_t step_ = 0;
   double time_ = 0.0;
+  double time_compensation_ = 0.0;  // s, Kahan summation error of time_
   double t_end_ = 0, dt_max_ = 0, dt_min_ = 0;
   bool adaptive_ = true;
   bool parallel_ = false;

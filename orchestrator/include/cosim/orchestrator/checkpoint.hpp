@@ -44,6 +44,7 @@ Manifest read_manifest(const std::string& path);
 struct CouplingData {
   double fluid_max_dt = 0.0;
   double solid_max_dt = 0.0;
+  double time_compensation = 0.0;  // s, the rounding error carried by the time sum
   cosim::v1::SolidState solids;
   cosim::v1::SolidForces forces;
 };

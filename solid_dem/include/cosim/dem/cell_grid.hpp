@@ -1,0 +1,60 @@
+// Cell-linked neighbour search, rebuilt every force evaluation: particles are counting-sorted
+// into cubic cells no smaller than the largest contact distance, so every contact partner of a
+// particle lies in its own or an adjacent cell.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "cosim/dem/vector_types.hpp"
+
+namespace cosim::dem {
+
+template <int D>
+class CellGrid {
+ public:
+  void build(const std::vector<Vec<D>>& points, double min_cell_size);
+
+  // Calls visit(j) for every point in the cells around `p` (including p's own index).
+  template <typename Visit>
+  void for_each_near(const Vec<D>& p, Visit&& visit) const {
+    Eigen::Array<long, D, 1> c = cell_of(p);
+    Eigen::Array<long, D, 1> lo = (c - 1).max(0);
+    Eigen::Array<long, D, 1> hi = (c + 1).min(dims_ - 1);
+    if constexpr (D == 2) {
+      for (long y = lo(1); y <= hi(1); ++y) {
+        const long row = y * dims_(0);
+        for (long k = start_[row + lo(0)]; k < start_[row + hi(0) + 1]; ++k) visit(sorted_[k]);
+      }
+    } else {
+      for (long z = lo(2); z <= hi(2); ++z) {
+        for (long y = lo(1); y <= hi(1); ++y) {
+          const long row = (z * dims_(1) + y) * dims_(0);
+          for (long k = start_[row + lo(0)]; k < start_[row + hi(0) + 1]; ++k) visit(sorted_[k]);
+        }
+      }
+    }
+  }
+
+  double cell_size() const { return cell_; }
+
+ private:
+  Eigen::Array<long, D, 1> cell_of(const Vec<D>& p) const {
+    Eigen::Array<long, D, 1> c;
+    for (int a = 0; a < D; ++a) {
+      c(a) = std::clamp(static_cast<long>((p(a) - origin_(a)) / cell_), 0L, dims_(a) - 1);
+    }
+    return c;
+  }
+  long linear(const Eigen::Array<long, D, 1>& c) const {
+    return D == 2 ? c(1) * dims_(0) + c(0) : (c(D - 1) * dims_(1) + c(1)) * dims_(0) + c(0);
+  }
+
+  Vec<D> origin_;
+  double cell_ = 1.0;
+  Eigen::Array<long, D, 1> dims_;
+  std::vector<long> start_;  // per cell (+1): first index into sorted_
+  std::vector<int> sorted_;  // point indices ordered by cell
+};
+
+}  // namespace cosim::dem

@@ -1,0 +1,127 @@
+// Soft-sphere DEM: contacts between particles and with walls, gravity, buoyancy and an
+// external (fluid) force, integrated with velocity Verlet or symplectic Euler. Only the
+// effects that the settings name are computed.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cosim/dem/cell_grid.hpp"
+#include "cosim/dem/contact_law.hpp"
+#include "cosim/dem/particle_store.hpp"
+#include "cosim/dem/walls.hpp"
+
+namespace cosim::io {
+class StateWriter;
+class StateReader;
+}  // namespace cosim::io
+
+namespace cosim::dem {
+
+// A state the solver refuses to continue from; the message names particle, quantity, step.
+class DemError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Integrator { VelocityVerlet, SymplecticEuler };
+
+// Archimedes buoyancy of Eq. 26 for a still fluid with a flat free surface: the immersed part
+// of each sphere (a spherical cap near the surface) displaces fluid of `fluid_density`.
+struct StillWaterBuoyancy {
+  double fluid_density = 1000.0;  // kg/m^3
+  double surface_height = 0.0;    // m, along -gravity
+};
+
+template <int D>
+struct DemSettings {
+  Vec<D> gravity = Vec<D>::Zero();
+  std::optional<ContactLaw> contact;  // none: particles pass through each other and the walls
+  bool rotation = true;
+  Integrator integrator = Integrator::VelocityVerlet;
+  double steps_per_contact = 20.0;  // dt <= t_c / steps_per_contact
+  std::optional<StillWaterBuoyancy> buoyancy;
+};
+
+// One tangential spring: the partner (particle id, or kWallKey | wall index) and the
+// accumulated tangential displacement xi (m).
+template <int D>
+struct HistoryEntry {
+  std::uint64_t partner;
+  Vec<D> xi;
+};
+inline constexpr std::uint64_t kWallKey = std::uint64_t{1} << 63;
+
+struct PhaseSeconds {
+  double neighbours = 0.0;
+  double contacts = 0.0;
+  double integration = 0.0;
+};
+
+struct ContactSummary {
+  std::size_t particle_contacts = 0;  // pairs
+  std::size_t wall_contacts = 0;
+  double max_overlap_ratio = 0.0;  // overlap / smaller diameter
+};
+
+struct EnergySummary {
+  double kinetic = 0.0;      // J, translation
+  double rotational = 0.0;   // J
+  double potential = 0.0;    // J, gravity, relative to the origin
+  double elastic = 0.0;      // J, normal and tangential springs
+  double total() const { return kinetic + rotational + potential + elastic; }
+};
+
+template <int D>
+class DemSolver {
+ public:
+  DemSolver(DemSettings<D> settings, ParticleStore<D> particles, WallSet<D> walls);
+
+  // Largest stable step (s): t_c / steps_per_contact for the lightest contact; +inf without
+  // contacts.
+  double stable_dt() const;
+  double contact_time() const;
+
+  // Advances by dt in `substeps` equal steps with the external forces held. Throws DemError for
+  // a step above the stability limit or a non-finite value.
+  void advance(double dt, unsigned substeps);
+
+  ParticleStore<D>& particles() { return p_; }
+  const ParticleStore<D>& particles() const { return p_; }
+  const WallSet<D>& walls() const { return walls_; }
+  const DemSettings<D>& settings() const { return settings_; }
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  const PhaseSeconds& phase_seconds() const { return seconds_; }
+  ContactSummary contact_summary() const;
+  EnergySummary energy() const;
+  std::vector<std::string> active_terms() const;
+  const std::vector<std::vector<HistoryEntry<D>>>& history() const { return history_; }
+
+  void write_state(io::StateWriter& file) const;
+  void read_state(const io::StateReader& file);
+
+ private:
+  void compute_forces(double h);
+  void kick(double h);
+  void drift(double h);
+  void check_finite() const;
+
+  DemSettings<D> settings_;
+  ParticleStore<D> p_;
+  WallSet<D> walls_;
+  CellGrid<D> grid_;
+  std::vector<std::vector<HistoryEntry<D>>> history_, next_history_;
+  std::vector<Vec<D>> predicted_velocity_;  // scratch of compute_forces
+  std::vector<Spin<D>> predicted_spin_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  bool forces_valid_ = false;
+  double max_radius_ = 0.0;
+  PhaseSeconds seconds_;
+};
+
+}  // namespace cosim::dem

@@ -1,0 +1,71 @@
+// Walls the particles collide with: infinite planes (tank sides, inclines) and axis-aligned
+// boxes that may move at a prescribed velocity (the gate of the dam break). Both solvers read
+// them from the scene's shared `geometry`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cosim/dem/vector_types.hpp"
+
+namespace cosim::dem {
+
+// Where a sphere touches a wall: unit normal from the wall to the centre, overlap (m) and the
+// wall's velocity at the contact.
+template <int D>
+struct WallContact {
+  Vec<D> normal;
+  double overlap = 0.0;
+  Vec<D> wall_velocity;
+};
+
+template <int D>
+struct PlaneWall {
+  std::string name;
+  Vec<D> point;
+  Vec<D> normal;  // unit, pointing into the domain
+
+  // `skin`: also report spheres that are up to this far from touching (negative overlap).
+  bool touch(const Vec<D>& centre, double radius, WallContact<D>& c, double skin = 0.0) const {
+    const double distance = (centre - point).dot(normal);
+    if (distance >= radius + skin) return false;
+    c.normal = normal;
+    c.overlap = radius - distance;
+    c.wall_velocity.setZero();
+    return true;
+  }
+};
+
+// A solid box [lo, hi] translating with `velocity` from `start_time` on (before that at rest).
+template <int D>
+struct BoxWall {
+  std::string name;
+  Vec<D> lo, hi;  // at t = 0
+  Vec<D> velocity = Vec<D>::Zero();
+  double start_time = 0.0;
+
+  Vec<D> offset(double t) const { return velocity * std::max(0.0, t - start_time); }
+  Vec<D> velocity_at(double t) const { return t >= start_time ? velocity : Vec<D>::Zero(); }
+
+  bool touch(const Vec<D>& centre, double radius, double t, WallContact<D>& c,
+             double skin = 0.0) const {
+    const Vec<D> shift = offset(t);
+    const Vec<D> nearest = centre.cwiseMax(lo + shift).cwiseMin(hi + shift);
+    const Vec<D> gap = centre - nearest;
+    const double distance = gap.norm();
+    if (distance >= radius + skin || distance == 0.0) return false;  // 0: centre inside the box
+    c.normal = gap / distance;
+    c.overlap = radius - distance;
+    c.wall_velocity = velocity_at(t);
+    return true;
+  }
+};
+
+template <int D>
+struct WallSet {
+  std::vector<PlaneWall<D>> planes;
+  std::vector<BoxWall<D>> boxes;
+  std::size_t size() const { return planes.size() + boxes.size(); }
+};
+
+}  // namespace cosim::dem

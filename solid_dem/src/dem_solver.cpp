@@ -1,0 +1,523 @@
+#include "cosim/dem/dem_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "cosim/common/hdf5_io.hpp"
+
+namespace cosim::dem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Volume of the part of a sphere of radius r below a level that lies `depth` above the sphere's
+// lowest point (a spherical cap), m^3.
+double immersed_volume(double r, double depth) {
+  const double h = std::clamp(depth, 0.0, 2.0 * r);
+  return M_PI * h * h * (3.0 * r - h) / 3.0;
+}
+
+template <int D>
+const HistoryEntry<D>* find_history(const std::vector<HistoryEntry<D>>& entries,
+                                    std::uint64_t partner) {
+  for (const auto& e : entries) {
+    if (e.partner == partner) return &e;
+  }
+  return nullptr;
+}
+
+// Force and torque on particle `i` of one contact, from the relative velocity of the contact
+// points. Written so that the same contact evaluated from the partner's side gives exactly the
+// negated force (every operation has a mirrored, bit-identical counterpart): momentum is
+// conserved to round-off although each particle computes only its own force.
+template <int D>
+struct ContactResult {
+  Vec<D> force;
+  Spin<D> torque;
+};
+
+template <int D>
+ContactResult<D> contact_force(const ContactLaw& law, bool rotation, const Vec<D>& n,
+                               double overlap, double reduced_mass, const Vec<D>& v_rel,
+                               double arm, const Spin<D>& w_rel, double rolling_radius,
+                               HistoryEntry<D>* spring, double h, double verlet_step) {
+  const double v_n = v_rel.dot(n);
+  double f_n = 0.0;
+  if (verlet_step > 0.0) {
+    // Velocity Verlet applies the force evaluated at t over [t - h/2, t + h/2]. A contact that
+    // begins or ends inside that interval acts only on part of it, with the dashpot at full
+    // strength from the first touch. Integrate the spring-dashpot force over the part in
+    // contact, the overlap moving at its current rate, and apply the mean: in deep contact this
+    // is exactly k delta - eta v_n; at onset and separation it removes the error that makes e
+    // depend on the phase of the first touch (4 % for e = 0.1 at 100 steps per contact).
+    const double rate = -v_n;  // d(overlap)/dt
+    const double half = 0.5 * verlet_step;
+    double a = -half, b = half;
+    if (rate > 0.0) {
+      a = std::max(a, -overlap / rate);
+    } else if (rate < 0.0) {
+      b = std::min(b, -overlap / rate);
+    } else if (overlap <= 0.0) {
+      b = a;
+    }
+    if (b <= a) return {Vec<D>::Zero(), Spin<D>::Zero()};
+    const double spring = law.normal_stiffness * (overlap * (b - a) + rate * 0.5 * (b * b - a * a));
+    const double dashpot = law.normal_damping(reduced_mass) * rate * (b - a);
+    f_n = (spring + dashpot) / verlet_step;
+  } else {
+    if (overlap <= 0.0) return {Vec<D>::Zero(), Spin<D>::Zero()};
+    // Eq. 30 with the signed normal velocity (the paper's |v_n| would push on approach too).
+    f_n = law.normal_stiffness * overlap - law.normal_damping(reduced_mass) * v_n;
+  }
+  ContactResult<D> r{f_n * n, Spin<D>::Zero()};
+  if (spring != nullptr) {
+    const Vec<D> v_t = v_rel - v_n * n;
+    Vec<D>& xi = spring->xi;
+    // Keep the spring in the current tangent plane, with its length.
+    const double length = xi.norm();
+    xi -= xi.dot(n) * n;
+    const double projected = xi.norm();
+    if (projected > 0.0) xi *= length / projected;
+    xi += v_t * h;
+    // Eq. 31 corrected: tangential stiffness and displacement, capped by Coulomb.
+    const double eta_t = law.tangential_damping(reduced_mass);
+    Vec<D> f_t = -law.tangential_stiffness * xi - eta_t * v_t;
+    const double limit = law.friction * std::abs(f_n);
+    const double magnitude = f_t.norm();
+    if (magnitude > limit) {
+      f_t *= limit / magnitude;
+      xi = -(f_t + eta_t * v_t) / law.tangential_stiffness;
+    }
+    r.force += f_t;
+    if (rotation) r.torque = moment<D>(-arm * n, f_t);  // Eq. 33
+  }
+  if (rotation && law.rolling_friction > 0.0) {
+    const double spin = w_rel.norm();
+    if (spin > 0.0) r.torque -= (law.rolling_friction * rolling_radius * std::abs(f_n) / spin) * w_rel;
+  }
+  return r;
+}
+
+}  // namespace
+
+template <int D>
+DemSolver<D>::DemSolver(DemSettings<D> settings, ParticleStore<D> particles, WallSet<D> walls)
+    : settings_(std::move(settings)), p_(std::move(particles)), walls_(std::move(walls)) {
+  history_.resize(p_.size());
+  next_history_.resize(p_.size());
+  for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
+}
+
+template <int D>
+double DemSolver<D>::contact_time() const {
+  if (!settings_.contact || p_.size() == 0) return std::numeric_limits<double>::infinity();
+  const double lightest = *std::min_element(p_.mass.begin(), p_.mass.end());
+  // Two of the lightest particles have the smallest reduced mass, half of one (a wall contact
+  // has the particle's own mass).
+  return settings_.contact->contact_time(0.5 * lightest);
+}
+
+template <int D>
+double DemSolver<D>::stable_dt() const {
+  return contact_time() / settings_.steps_per_contact;
+}
+
+template <int D>
+std::vector<std::string> DemSolver<D>::active_terms() const {
+  std::vector<std::string> terms{"gravity", "external force (coupling)"};
+  if (settings_.contact) {
+    terms.push_back("normal spring-dashpot contacts (e = " +
+                    std::to_string(settings_.contact->restitution) + ")");
+    if (settings_.contact->friction > 0) terms.push_back("tangential spring with Coulomb slip");
+    if (settings_.rotation && settings_.contact->rolling_friction > 0) {
+      terms.push_back("rolling resistance");
+    }
+  }
+  if (settings_.rotation) terms.push_back("rotation");
+  if (settings_.buoyancy) terms.push_back("still-water buoyancy (Eq. 26)");
+  if (!walls_.boxes.empty()) terms.push_back("moving walls");
+  return terms;
+}
+
+template <int D>
+void DemSolver<D>::compute_forces(double h) {
+  auto t0 = Clock::now();
+  const std::size_t n = p_.size();
+  const bool contacts = settings_.contact.has_value();
+  // Velocity Verlet also evaluates pairs that touch within half a step (see contact_force):
+  // look that much further.
+  double skin = 0.0;
+  if (contacts && settings_.integrator == Integrator::VelocityVerlet && h > 0.0) {
+    double v_max = 0.0;
+    for (const auto& v : p_.velocity) v_max = std::max(v_max, v.norm());
+    for (const auto& box : walls_.boxes) v_max = std::max(v_max, box.velocity.norm());
+    skin = v_max * h;
+  }
+  if (contacts) grid_.build(p_.position, 2.0 * max_radius_ + skin);
+  seconds_.neighbours += since(t0);
+  t0 = Clock::now();
+
+  // Dashpots and springs act on the velocity at the end of the step. Velocity Verlet only has
+  // the half-step velocity here; predicting the full step with the previous acceleration makes
+  // the dissipative forces second-order accurate (without it e = 0.1 comes out 3 % low).
+  const bool predict = settings_.integrator == Integrator::VelocityVerlet && h > 0.0;
+  predicted_velocity_.resize(n);
+  predicted_spin_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    predicted_velocity_[i] = p_.velocity[i];
+    predicted_spin_[i] = p_.angular_velocity[i];
+    if (predict) {
+      predicted_velocity_[i] += (0.5 * h / p_.mass[i]) * (p_.force[i] + p_.external_force[i]);
+      if (settings_.rotation) predicted_spin_[i] += (0.5 * h / p_.inertia[i]) * p_.torque[i];
+    }
+  }
+  const double verlet_h = predict ? h : 0.0;
+  const auto& vel = predicted_velocity_;
+  const auto& spin = predicted_spin_;
+
+  const Vec<D> g = settings_.gravity;
+  const double g_norm = g.norm();
+  const ContactLaw law = contacts ? *settings_.contact : ContactLaw{};
+  const bool rotation = settings_.rotation;
+  const double t = time_;
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec<D> f = p_.mass[i] * g;
+    Spin<D> torque = Spin<D>::Zero();
+    if (settings_.buoyancy && g_norm > 0.0) {
+      const Vec<D> up = -g / g_norm;
+      const double depth = settings_.buoyancy->surface_height - (p_.position[i].dot(up) - p_.radius[i]);
+      f -= settings_.buoyancy->fluid_density * immersed_volume(p_.radius[i], depth) * g;
+    }
+    auto& next = next_history_[i];
+    next.clear();
+    if (contacts) {
+      const auto& old = history_[i];
+      const Vec<D> xi_pos = p_.position[i];
+      const double ri = p_.radius[i];
+      auto with_spring = [&](std::uint64_t key) -> HistoryEntry<D>* {
+        if (law.friction <= 0.0) return nullptr;
+        const auto* previous = find_history(old, key);
+        next.push_back(previous ? *previous : HistoryEntry<D>{key, Vec<D>::Zero()});
+        return &next.back();
+      };
+      grid_.for_each_near(xi_pos, [&](int j) {
+        if (static_cast<std::size_t>(j) == i) return;
+        const Vec<D> d = xi_pos - p_.position[j];
+        const double reach = ri + p_.radius[j];
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= (reach + skin) * (reach + skin)) return;
+        const double dist = std::sqrt(dist2);
+        if (dist == 0.0) return;  // coincident centres: no normal direction (refused at setup)
+        const Vec<D> nrm = d / dist;
+        const double mi = p_.mass[i], mj = p_.mass[j];
+        const double reduced = mi * mj / (mi + mj);
+        const double overlap = reach - dist;
+        // The contact point is the middle of the overlap: the two lever arms add up to the
+        // distance of the centres, so friction conserves angular momentum exactly.
+        const double dent = std::max(0.0, overlap);
+        const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
+        Vec<D> v_rel = vel[i] - vel[j];
+        Spin<D> w_rel = Spin<D>::Zero();
+        if (rotation) {
+          v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
+          w_rel = spin[i] - spin[j];
+        }
+        const auto r = contact_force<D>(law, rotation, nrm, overlap, reduced, v_rel, arm_i, w_rel,
+                                        ri * p_.radius[j] / reach,
+                                        overlap > 0.0 ? with_spring(p_.id[j]) : nullptr, h, verlet_h);
+        f += r.force;
+        torque += r.torque;
+      });
+      std::uint64_t wall_index = 0;
+      auto wall = [&](const WallContact<D>& c) {
+        const double arm = ri - 0.5 * std::max(0.0, c.overlap);
+        Vec<D> v_rel = vel[i] - c.wall_velocity;
+        Spin<D> w_rel = Spin<D>::Zero();
+        if (rotation) {
+          v_rel -= spin_cross<D>(arm * spin[i], c.normal);
+          w_rel = spin[i];
+        }
+        const auto r = contact_force<D>(law, rotation, c.normal, c.overlap, p_.mass[i], v_rel, arm,
+                                        w_rel, ri,
+                                        c.overlap > 0.0 ? with_spring(kWallKey | wall_index) : nullptr,
+                                        h, verlet_h);
+        f += r.force;
+        torque += r.torque;
+      };
+      WallContact<D> c;
+      for (const auto& plane : walls_.planes) {
+        if (plane.touch(xi_pos, ri, c, skin)) wall(c);
+        ++wall_index;
+      }
+      for (const auto& box : walls_.boxes) {
+        if (box.touch(xi_pos, ri, t, c, skin)) wall(c);
+        ++wall_index;
+      }
+    }
+    p_.force[i] = f;
+    p_.torque[i] = torque;
+  }
+  std::swap(history_, next_history_);
+  forces_valid_ = true;
+  seconds_.contacts += since(t0);
+}
+
+template <int D>
+void DemSolver<D>::kick(double h) {
+  const std::size_t n = p_.size();
+  const bool rotation = settings_.rotation;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.velocity[i] += (h / p_.mass[i]) * (p_.force[i] + p_.external_force[i]);
+    if (rotation) p_.angular_velocity[i] += (h / p_.inertia[i]) * p_.torque[i];  // Eq. 27
+  }
+}
+
+template <int D>
+void DemSolver<D>::drift(double h) {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) p_.position[i] += h * p_.velocity[i];
+}
+
+template <int D>
+void DemSolver<D>::check_finite() const {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const char* quantity = !p_.position[i].allFinite()   ? "position"
+                           : !p_.velocity[i].allFinite() ? "velocity"
+                           : !p_.angular_velocity[i].allFinite() ? "angular velocity"
+                                                                 : nullptr;
+    if (quantity) {
+      std::ostringstream text;
+      text << "DEM particle id " << p_.id[i] << ": " << quantity << " is not finite at step "
+           << steps_ << " (t = " << time_ << " s); likely cause: a step above the contact "
+           << "stability limit, or a non-finite external force";
+      throw DemError(text.str());
+    }
+  }
+}
+
+template <int D>
+void DemSolver<D>::advance(double dt, unsigned substeps) {
+  if (substeps == 0) substeps = 1;
+  const double h = dt / substeps;
+  const double limit = stable_dt();
+  if (h > limit * (1.0 + 1e-9)) {
+    std::ostringstream text;
+    text << "DEM step " << h << " s exceeds the stability limit " << limit
+         << " s (contact time " << contact_time() << " s / steps_per_contact "
+         << settings_.steps_per_contact << "); use at least " << std::ceil(dt / limit)
+         << " subcycles per coupling step (coupling.subcycles, or 0 for automatic)";
+    throw DemError(text.str());
+  }
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!p_.external_force[i].allFinite()) {
+      throw DemError("DEM particle id " + std::to_string(p_.id[i]) +
+                     ": external force is not finite at step " + std::to_string(steps_) +
+                     "; likely cause: the fluid partner's drag");
+    }
+  }
+  for (unsigned k = 0; k < substeps; ++k) {
+    if (settings_.integrator == Integrator::VelocityVerlet) {
+      if (!forces_valid_) compute_forces(0.0);
+      auto t0 = Clock::now();
+      kick(0.5 * h);
+      drift(h);
+      time_ += h;
+      seconds_.integration += since(t0);
+      compute_forces(h);
+      t0 = Clock::now();
+      kick(0.5 * h);
+      seconds_.integration += since(t0);
+    } else {
+      compute_forces(h);
+      auto t0 = Clock::now();
+      kick(h);
+      drift(h);
+      time_ += h;
+      seconds_.integration += since(t0);
+    }
+    ++steps_;
+    check_finite();
+  }
+}
+
+template <int D>
+ContactSummary DemSolver<D>::contact_summary() const {
+  ContactSummary s;
+  if (!settings_.contact) return s;
+  CellGrid<D> grid;
+  grid.build(p_.position, 2.0 * max_radius_);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    grid.for_each_near(p_.position[i], [&](int j) {
+      if (static_cast<std::size_t>(j) <= i) return;
+      const double overlap = p_.radius[i] + p_.radius[j] - (p_.position[i] - p_.position[j]).norm();
+      if (overlap > 0) {
+        ++s.particle_contacts;
+        s.max_overlap_ratio = std::max(s.max_overlap_ratio, overlap / (2.0 * std::min(p_.radius[i], p_.radius[j])));
+      }
+    });
+    WallContact<D> c;
+    for (const auto& plane : walls_.planes) {
+      if (plane.touch(p_.position[i], p_.radius[i], c)) {
+        ++s.wall_contacts;
+        s.max_overlap_ratio = std::max(s.max_overlap_ratio, c.overlap / (2.0 * p_.radius[i]));
+      }
+    }
+    for (const auto& box : walls_.boxes) {
+      if (box.touch(p_.position[i], p_.radius[i], time_, c)) {
+        ++s.wall_contacts;
+        s.max_overlap_ratio = std::max(s.max_overlap_ratio, c.overlap / (2.0 * p_.radius[i]));
+      }
+    }
+  }
+  return s;
+}
+
+template <int D>
+EnergySummary DemSolver<D>::energy() const {
+  EnergySummary e;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    e.kinetic += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
+    if (settings_.rotation) e.rotational += 0.5 * p_.inertia[i] * p_.angular_velocity[i].squaredNorm();
+    e.potential -= p_.mass[i] * settings_.gravity.dot(p_.position[i]);
+  }
+  if (!settings_.contact) return e;
+  const ContactLaw& law = *settings_.contact;
+  CellGrid<D> grid;
+  grid.build(p_.position, 2.0 * max_radius_);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    grid.for_each_near(p_.position[i], [&](int j) {
+      if (static_cast<std::size_t>(j) <= i) return;
+      const double overlap = p_.radius[i] + p_.radius[j] - (p_.position[i] - p_.position[j]).norm();
+      if (overlap > 0) e.elastic += 0.5 * law.normal_stiffness * overlap * overlap;
+    });
+    WallContact<D> c;
+    for (const auto& plane : walls_.planes) {
+      if (plane.touch(p_.position[i], p_.radius[i], c)) {
+        e.elastic += 0.5 * law.normal_stiffness * c.overlap * c.overlap;
+      }
+    }
+    for (const auto& box : walls_.boxes) {
+      if (box.touch(p_.position[i], p_.radius[i], time_, c)) {
+        e.elastic += 0.5 * law.normal_stiffness * c.overlap * c.overlap;
+      }
+    }
+    // Each tangential spring is held by both partners; count half of each particle's copy.
+    for (const auto& h : history_[i]) {
+      const double share = (h.partner & kWallKey) ? 1.0 : 0.5;
+      e.elastic += share * 0.5 * law.tangential_stiffness * h.xi.squaredNorm();
+    }
+  }
+  return e;
+}
+
+namespace {
+
+template <int D, int C>
+std::vector<double> flatten(const std::vector<Eigen::Matrix<double, C, 1>>& values) {
+  std::vector<double> out;
+  out.reserve(values.size() * C);
+  for (const auto& v : values) {
+    for (int c = 0; c < C; ++c) out.push_back(v(c));
+  }
+  return out;
+}
+
+template <int C>
+void unflatten(const std::vector<double>& flat, std::vector<Eigen::Matrix<double, C, 1>>& values,
+               const std::string& what, const std::string& path) {
+  if (flat.size() != values.size() * C) {
+    throw DemError("checkpoint '" + path + "': dataset '" + what + "' has " +
+                   std::to_string(flat.size()) + " values, expected " +
+                   std::to_string(values.size() * C));
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    for (int c = 0; c < C; ++c) values[i](c) = flat[i * C + c];
+  }
+}
+
+}  // namespace
+
+template <int D>
+void DemSolver<D>::write_state(io::StateWriter& file) const {
+  constexpr int S = D == 2 ? 1 : 3;
+  file.attribute("dimension", static_cast<std::int64_t>(D));
+  file.attribute("time", time_);
+  file.attribute("steps", static_cast<std::int64_t>(steps_));
+  file.attribute("forces_valid", static_cast<std::int64_t>(forces_valid_));
+  file.put("ids", p_.id);
+  file.put("position", flatten<D, D>(p_.position), D);
+  file.put("velocity", flatten<D, D>(p_.velocity), D);
+  file.put("angular_velocity", flatten<D, S>(p_.angular_velocity), S);
+  file.put("force", flatten<D, D>(p_.force), D);
+  file.put("torque", flatten<D, S>(p_.torque), S);
+  file.put("external_force", flatten<D, D>(p_.external_force), D);
+  file.put("radius", p_.radius);
+  file.put("density", p_.density);
+  // The contact history, flattened: per particle a count, then partner keys and springs.
+  std::vector<std::uint64_t> counts, partners;
+  std::vector<double> springs;
+  for (const auto& entries : history_) {
+    counts.push_back(entries.size());
+    for (const auto& e : entries) {
+      partners.push_back(e.partner);
+      for (int c = 0; c < D; ++c) springs.push_back(e.xi(c));
+    }
+  }
+  file.put("history/count", counts);
+  file.put("history/partner", partners);
+  file.put("history/xi", springs);
+}
+
+template <int D>
+void DemSolver<D>::read_state(const io::StateReader& file) {
+  constexpr int S = D == 2 ? 1 : 3;
+  if (file.integer("dimension") != D) {
+    throw DemError("checkpoint '" + file.path() + "' is " + std::to_string(file.integer("dimension")) +
+                   "D but the scene is " + std::to_string(D) + "D");
+  }
+  const auto ids = file.u64s("ids");
+  if (ids != p_.id) {
+    throw DemError("checkpoint '" + file.path() + "' holds other particles (" +
+                   std::to_string(ids.size()) + " ids) than the scene (" +
+                   std::to_string(p_.size()) + ")");
+  }
+  time_ = file.number("time");
+  steps_ = static_cast<std::uint64_t>(file.integer("steps"));
+  forces_valid_ = file.integer("forces_valid") != 0;
+  unflatten<D>(file.doubles("position"), p_.position, "position", file.path());
+  unflatten<D>(file.doubles("velocity"), p_.velocity, "velocity", file.path());
+  unflatten<S>(file.doubles("angular_velocity"), p_.angular_velocity, "angular_velocity", file.path());
+  unflatten<D>(file.doubles("force"), p_.force, "force", file.path());
+  unflatten<S>(file.doubles("torque"), p_.torque, "torque", file.path());
+  unflatten<D>(file.doubles("external_force"), p_.external_force, "external_force", file.path());
+  const auto counts = file.u64s("history/count");
+  const auto partners = file.u64s("history/partner");
+  const auto springs = file.doubles("history/xi");
+  if (counts.size() != p_.size() || springs.size() != partners.size() * D) {
+    throw DemError("checkpoint '" + file.path() + "': the contact history is inconsistent");
+  }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    history_[i].clear();
+    for (std::uint64_t c = 0; c < counts[i]; ++c, ++k) {
+      if (k >= partners.size()) throw DemError("checkpoint '" + file.path() + "': history truncated");
+      HistoryEntry<D> e{partners[k], Vec<D>::Zero()};
+      for (int a = 0; a < D; ++a) e.xi(a) = springs[k * D + a];
+      history_[i].push_back(e);
+    }
+  }
+}
+
+template class DemSolver<2>;
+template class DemSolver<3>;
+
+}  // namespace cosim::dem
