@@ -43,6 +43,8 @@ scene::Key solid_section_schema() {
                   "random: number of particles (the region may hold fewer: an error says so)"),
               Key::integer("seed").at_least(0).fallback("1").meaning("random generator seed"),
               Key::vector("velocity").unit("m/s").fallback("0").meaning("initial velocity"),
+              Key::number("velocity_jitter").unit("m/s").at_least(0).fallback("0").meaning(
+                  "adds a random U(-jitter, jitter) to each velocity component"),
           })
           .fallback("[]")
           .meaning("regions filled with particles; ids follow the largest id of `particles`"));

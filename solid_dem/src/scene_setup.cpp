@@ -125,6 +125,18 @@ void fill_lattice(const scene::Scene& scene, const YAML::Node& region, const std
   }
 }
 
+// Random U(-j, j) added to each velocity component of particles [first, end).
+template <int D>
+void jitter_velocities(const YAML::Node& region, ParticleStore<D>& p, std::size_t first) {
+  const double j = region["velocity_jitter"].as<double>();
+  if (j <= 0) return;
+  std::mt19937_64 random(region["seed"].as<std::uint64_t>() + 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> u(-j, j);
+  for (std::size_t i = first; i < p.size(); ++i) {
+    for (int a = 0; a < D; ++a) p.velocity[i](a) += u(random);
+  }
+}
+
 template <int D>
 void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, double fraction) {
   const auto& p = solver.particles();
@@ -242,11 +254,13 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
   for (std::size_t k = 0; k < solid["fill"].size(); ++k) {
     const YAML::Node region = solid["fill"][k];
     const std::string key = "solid.fill[" + std::to_string(k) + "]";
+    const std::size_t first = particles.size();
     if (region["arrangement"].as<std::string>() == "random") {
       fill_random<D>(scene, region, key, particles, next_id);
     } else {
       fill_lattice<D>(scene, region, key, particles, next_id);
     }
+    jitter_velocities<D>(region, particles, first);
   }
   DemSolver<D> solver(std::move(settings), std::move(particles), walls_from_scene<D>(scene));
   check_initial_state<D>(scene, solver, solid["max_initial_overlap"].as<double>());

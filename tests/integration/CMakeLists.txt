@@ -21,6 +21,10 @@ set(CASES
   restart_parallel_bitwise
   restart_refuses_corrupt_checkpoint
   restart_refuses_modified_scene
+  restart_dem_bitwise
+  integration_dem_subcycles
+  fault_dem_initial_overlap
+  fault_dem_step_above_limit
   scene_cli_refuses_bad_scene)
 foreach(case ${CASES})
   string(REGEX REPLACE "^([a-z]+)_(.*)$" "\\1.\\2" test_name ${case})

@@ -331,6 +331,58 @@ def restart_refuses_modified_scene(bindir):
     run.cleanup()
 
 
+def restart_dem_bitwise(bindir):
+    """The real DEM, with friction, rolling resistance and a moving gate: the contact history
+    must survive the checkpoint."""
+    _restart_dem(bindir, "dem_column.yaml", 230)
+
+
+def _restart_dem(bindir, scene, stop_at):
+    straight = Run(bindir, scene, "straight")
+    straight()
+    straight.expect_exit(0)
+    split = Run(bindir, scene, "split")
+    split("--stop-at-step", str(stop_at))
+    split.expect_exit(0)
+    split(restart=split.latest_manifest())
+    split.expect_exit(0)
+    a, b = straight.final_state("solid"), split.final_state("solid")
+    check(len(a["history/partner"]) > 0, "no contact history: the case proves nothing")
+    same_bits(a, b, "dem final checkpoint")
+    straight.cleanup()
+    split.cleanup()
+
+
+def integration_dem_subcycles(bindir):
+    run = Run(bindir, "dem_column.yaml")
+    run()
+    run.expect_exit(0)
+    run.expect_log("solid partner 'dem'", "tangential spring with Coulomb slip", "rolling resistance",
+                   "moving walls")
+    metrics = run.metrics()
+    # t_c = pi sqrt(m / 2 / k) for the 2.7 mm glass bead; 20 steps per contact.
+    m = 2500 * math.pi * 2.7e-3 ** 3 / 6
+    expected = math.ceil(1e-4 / (math.pi * math.sqrt(0.5 * m / 1000) / 20))
+    check(np.all(metrics["subcycles"] == expected),
+          "subcycles %s, expected %d" % (set(metrics["subcycles"]), expected))
+    state = run.final_state("solid")
+    y = state["position"].reshape(-1, 2)[:, 1]
+    check(np.all(y > 0) and np.all(y < 0.05), "a bead left the tank")
+    run.cleanup()
+
+
+def fault_dem_initial_overlap(bindir):
+    run = _fault(bindir, "dem_overlapping.yaml", 3, "solid partner 'dem'",
+                 "1 particle pair(s) overlap", "ids 11 and 12: 0.5")
+    run.cleanup()
+
+
+def fault_dem_step_above_limit(bindir):
+    run = _fault(bindir, "dem_step_too_large.yaml", 3, "exceeds the stability limit",
+                 "use at least", "during step 0")
+    run.cleanup()
+
+
 # ---- scene ----------------------------------------------------------------------------------
 
 def scene_cli_refuses_bad_scene(bindir):

@@ -1,11 +1,15 @@
-// Normal impacts: a bead on a wall and two beads head-on, for e = 0.1, 0.5, 0.9. The measured
-// coefficient of restitution and contact duration must be within 1 % of the analytic values of
-// the linear spring-dashpot (e itself, and t_c = pi / (omega_0 sqrt(1 - zeta^2))).
-// Resolution: 100 steps per contact; the contact start and end are located by linear
-// interpolation of the overlap between steps.
+// Normal impacts (configs/validation/dem_wall_impact.yaml, dem_head_on.yaml) for e = 0.1, 0.5,
+// 0.9: the measured coefficient of restitution and contact duration must be within 1 % of the
+// analytic values of the linear spring-dashpot (e itself, and t_c = pi / (omega_0
+// sqrt(1 - zeta^2))). Resolution: 100 steps per contact (the scenes' steps_per_contact); the
+// contact start and end are located by linear interpolation of the overlap between steps.
 #include <gtest/gtest.h>
 
-#include "cosim/dem/dem_solver.hpp"
+#include <cstdio>
+
+#include "../config_scene.hpp"
+#include "cosim/dem/scene_schema.hpp"
+#include "cosim/dem/scene_setup.hpp"
 
 using namespace cosim::dem;
 
@@ -17,25 +21,16 @@ struct Impact {
   double expected_duration;
 };
 
-// Beads of 2.7 mm glass at 0.5 m/s, gravity off; `head_on`: two beads, else one on a wall.
-Impact measure(double e, bool head_on) {
-  ContactLaw law;
-  law.normal_stiffness = 1000.0;
-  law.restitution = e;
-  ParticleStore<3> p;
-  const double d = 2.7e-3, v0 = 0.5;
-  WallSet<3> walls;
-  if (head_on) {
-    p.add(1, Vec<3>(-0.51 * d, 0, 0), Vec<3>(v0, 0, 0), d, 2500);
-    p.add(2, Vec<3>(0.51 * d, 0, 0), Vec<3>(-v0, 0, 0), d, 2500);
-  } else {
-    p.add(1, Vec<3>(0.51 * d, 0, 0), Vec<3>(-v0, 0, 0), d, 2500);
-    walls.planes.push_back({"wall", Vec<3>::Zero(), Vec<3>(1, 0, 0)});
-  }
-  DemSettings<3> s;
-  s.contact = law;
-  s.steps_per_contact = 100;
-  DemSolver<3> solver(s, std::move(p), walls);
+Impact measure(const std::string& config, double e) {
+  char value[32];
+  std::snprintf(value, sizeof value, "restitution: %g", e);
+  const auto scene = cosim::validation::load_config(
+      config, cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()),
+      {{"restitution: 0.5", value}});
+  auto solver = build_solver<3>(scene);
+  const bool head_on = solver.particles().size() == 2;
+  const double v0 = -solver.particles().velocity.back()(0);
+  const double d = 2.0 * solver.particles().radius[0];
   const double m = solver.particles().mass[0];
   const double reduced = head_on ? 0.5 * m : m;
   const double h = solver.stable_dt();
@@ -52,30 +47,25 @@ Impact measure(double e, bool head_on) {
     if (previous > 0 && now <= 0) t_end = t - h * now / (now - previous);
     previous = now;
   }
-  // Leave the contact behind before reading the rebound velocity.
-  solver.advance(20 * h, 20);
+  solver.advance(20 * h, 20);  // leave the contact behind before reading the rebound velocity
   const double v_out = head_on ? solver.particles().velocity[1](0) : solver.particles().velocity[0](0);
-  return {v_out / v0, t_end - t_start, law.contact_time(reduced)};
+  return {v_out / v0, t_end - t_start, solver.settings().contact->contact_time(reduced)};
+}
+
+void check(const std::string& config, double e) {
+  const Impact r = measure(config, e);
+  EXPECT_NEAR(r.restitution, e, 0.01 * e);
+  EXPECT_NEAR(r.duration, r.expected_duration, 0.01 * r.expected_duration);
+  std::printf("%s e = %.2f: measured e = %.5f (error %.3f %%), contact time %.6e s vs %.6e s\n",
+              config.c_str(), e, r.restitution, 100 * (r.restitution - e) / e, r.duration,
+              r.expected_duration);
 }
 
 }  // namespace
 
 class Restitution : public ::testing::TestWithParam<double> {};
-
-TEST_P(Restitution, WallImpact) {
-  const double e = GetParam();
-  const Impact r = measure(e, false);
-  EXPECT_NEAR(r.restitution, e, 0.01 * e);
-  EXPECT_NEAR(r.duration, r.expected_duration, 0.01 * r.expected_duration);
-  RecordProperty("measured_restitution", std::to_string(r.restitution));
-}
-
-TEST_P(Restitution, HeadOn) {
-  const double e = GetParam();
-  const Impact r = measure(e, true);
-  EXPECT_NEAR(r.restitution, e, 0.01 * e);
-  EXPECT_NEAR(r.duration, r.expected_duration, 0.01 * r.expected_duration);
-}
+TEST_P(Restitution, WallImpact) { check("dem_wall_impact.yaml", GetParam()); }
+TEST_P(Restitution, HeadOn) { check("dem_head_on.yaml", GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Dem, Restitution, ::testing::Values(0.1, 0.5, 0.9),
                          [](const auto& info) {

@@ -1,0 +1,13 @@
+# Head-on impact of two 2.7 mm glass beads at 0.5 m/s each, no gravity.
+# validation.dem.Restitution.HeadOn/*: restitution and contact duration within 1 %.
+dimension: 3
+gravity: [0, 0, 0]
+time: {end: 0.002, dt: 1.0e-5}
+solid:
+  executable: dem
+  particles:
+    - {id: 1, position: [-1.377e-3, 0, 0], velocity: [0.5, 0, 0], diameter: 2.7e-3, density: 2500}
+    - {id: 2, position: [1.377e-3, 0, 0], velocity: [-0.5, 0, 0], diameter: 2.7e-3, density: 2500}
+  contact: {stiffness: 1000, restitution: 0.5}
+  steps_per_contact: 100
+output: {frame_interval: 1.0e-4}
