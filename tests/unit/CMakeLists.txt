@@ -3,7 +3,7 @@ add_executable(protocol_tests protocol/codec_test.cpp protocol/validate_test.cpp
 target_link_libraries(protocol_tests PRIVATE cosim_protocol GTest::gtest_main)
 gtest_discover_tests(protocol_tests TEST_PREFIX "protocol." DISCOVERY_TIMEOUT 30)
 
-add_executable(io_tests common/hdf5_io_test.cpp)
+add_executable(io_tests common/hdf5_io_test.cpp common/cell_grid_test.cpp)
 target_link_libraries(io_tests PRIVATE cosim_common hdf5::hdf5 GTest::gtest_main)
 gtest_discover_tests(io_tests TEST_PREFIX "io." DISCOVERY_TIMEOUT 30)
 
@@ -12,6 +12,6 @@ target_link_libraries(scene_tests PRIVATE cosim_orchestrator GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scene_tests TEST_PREFIX "scene." DISCOVERY_TIMEOUT 30)
 
-add_executable(dem_tests dem/dem_solver_test.cpp dem/cell_grid_test.cpp)
+add_executable(dem_tests dem/dem_solver_test.cpp)
 target_link_libraries(dem_tests PRIVATE dem_core GTest::gtest_main)
 gtest_discover_tests(dem_tests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 30)

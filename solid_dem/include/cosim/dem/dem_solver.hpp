@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cosim/dem/cell_grid.hpp"
+#include "cosim/common/cell_grid.hpp"
 #include "cosim/dem/contact_law.hpp"
 #include "cosim/dem/particle_store.hpp"
 #include "cosim/dem/walls.hpp"

@@ -7,9 +7,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "cosim/dem/vector_types.hpp"
+#include "cosim/common/vector_types.hpp"
 
 namespace cosim::dem {
+
+using cosim::moment;
+using cosim::Spin;
+using cosim::spin_cross;
+using cosim::Vec;
 
 // In 2D the particles are spheres whose centres move in a plane ("discs" in the plane): mass
 // and inertia are those of a sphere, which is what the coupling to a 2D fluid and the rolling

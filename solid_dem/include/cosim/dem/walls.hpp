@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cosim/dem/vector_types.hpp"
+#include "cosim/common/vector_types.hpp"
 
 namespace cosim::dem {
 

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "cosim/dem/vector_types.hpp"
+#include "cosim/common/vector_types.hpp"
 
-namespace cosim::dem {
+namespace cosim {
 
 template <int D>
 class CellGrid {
@@ -57,4 +57,4 @@ class CellGrid {
   std::vector<int> sorted_;  // point indices ordered by cell
 };
 
-}  // namespace cosim::dem
+}  // namespace cosim

@@ -1,9 +1,9 @@
-#include "cosim/dem/cell_grid.hpp"
+#include "cosim/common/cell_grid.hpp"
 
 #include <algorithm>
 #include <limits>
 
-namespace cosim::dem {
+namespace cosim {
 
 template <int D>
 void CellGrid<D>::build(const std::vector<Vec<D>>& points, double min_cell_size) {
@@ -47,4 +47,4 @@ void CellGrid<D>::build(const std::vector<Vec<D>>& points, double min_cell_size)
 template class CellGrid<2>;
 template class CellGrid<3>;
 
-}  // namespace cosim::dem
+}  // namespace cosim

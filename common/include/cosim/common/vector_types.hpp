@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace cosim::dem {
+namespace cosim {
 
 template <int D>
 using Vec = Eigen::Matrix<double, D, 1>;
@@ -36,4 +36,4 @@ inline Spin<D> moment(const Vec<D>& r, const Vec<D>& f) {
   }
 }
 
-}  // namespace cosim::dem
+}  // namespace cosim

@@ -3,9 +3,9 @@
 #include <random>
 #include <set>
 
-#include "cosim/dem/cell_grid.hpp"
+#include "cosim/common/cell_grid.hpp"
 
-using namespace cosim::dem;
+using namespace cosim;
 
 template <int D>
 void check_against_brute_force() {
