@@ -1,4 +1,13 @@
-# Stabilized ISPH on the unified free-surface/seepage equation.
+# Stabilized ISPH on the unified free-surface/seepage equation: a library (no protocol
+# knowledge) and the partner executable `isph`.
 add_library(isph_schema src/scene_schema.cpp)
 target_include_directories(isph_schema PUBLIC include)
 target_link_libraries(isph_schema PUBLIC cosim_common)
+
+add_library(isph_core src/isph_solver.cpp src/pressure_poisson_solver.cpp src/scene_setup.cpp)
+target_include_directories(isph_core PUBLIC include)
+target_link_libraries(isph_core PUBLIC cosim_common Eigen3::Eigen OpenMP::OpenMP_CXX
+                      SuiteSparse::cholmod SuiteSparse::umfpack)
+
+add_executable(isph app/isph_main.cpp)
+target_link_libraries(isph PRIVATE isph_core isph_schema cosim_protocol)

@@ -1,0 +1,221 @@
+// isph: the ISPH fluid solver as a coupling partner. This file is the adapter between protocol
+// messages and the fluid library; the library knows nothing of the protocol.
+#include <omp.h>
+
+#include <chrono>
+#include <memory>
+
+#include "cosim/common/hdf5_io.hpp"
+#include "cosim/common/scene_sections.hpp"
+#include "cosim/isph/scene_schema.hpp"
+#include "cosim/isph/scene_setup.hpp"
+#include "cosim/protocol/partner.hpp"
+
+namespace cosim::isph {
+namespace {
+
+namespace v1 = ::cosim::v1;
+using protocol::PartnerFailure;
+
+class Session {
+ public:
+  virtual ~Session() = default;
+  virtual v1::InitReply init(const std::string& output_dir, const v1::SolidState& solids) = 0;
+  virtual v1::AdvanceReply advance(const v1::AdvanceRequest& request) = 0;
+  virtual std::string checkpoint(const std::string& path) = 0;
+  virtual v1::RestoreReply restore(const v1::RestoreRequest& request) = 0;
+};
+
+void refuse_solids(const v1::SolidState& solids) {
+  if (solids.ids_size() > 0) {
+    throw PartnerFailure(v1::Error::CODE_BAD_SCENE,
+                         "isph does not yet compute porosity and drag from solids; run the fluid "
+                         "alone or with solids that need no fluid forces");
+  }
+}
+
+v1::SolidForces no_forces(const v1::SolidState& solids) {
+  v1::SolidForces forces;
+  forces.set_dimension(solids.dimension());
+  return forces;
+}
+
+template <int D>
+class SessionD : public Session {
+ public:
+  explicit SessionD(const scene::Scene& scene) : solver_(build_solver<D>(scene)) {}
+
+  v1::InitReply init(const std::string& output_dir, const v1::SolidState& solids) override {
+    refuse_solids(solids);
+    output_dir_ = output_dir;
+    frames_.emplace(output_dir, "fluid", D);
+    write_frame(0);
+    v1::InitReply reply;
+    reply.set_max_stable_dt(solver_.stable_dt());
+    reply.set_particle_count(solver_.particles().fluid_count);
+    *reply.mutable_forces() = no_forces(solids);
+    for (const auto& term : solver_.active_terms()) reply.add_active_terms(term);
+    return reply;
+  }
+
+  v1::AdvanceReply advance(const v1::AdvanceRequest& request) override {
+    refuse_solids(request.solids());
+    const auto start = std::chrono::steady_clock::now();
+    const IsphPhaseSeconds before = solver_.phase_seconds();
+    try {
+      solver_.step(request.dt());
+    } catch (const IsphError& e) {
+      throw PartnerFailure(v1::Error::CODE_NUMERICAL, std::string(e.what()) + dump(request.step()));
+    }
+    if (request.write_frame()) write_frame(request.step() + 1);
+    v1::AdvanceReply reply;
+    reply.set_step(request.step());
+    reply.set_time(request.time() + request.dt());
+    reply.set_max_stable_dt(solver_.stable_dt());
+    *reply.mutable_forces() = no_forces(request.solids());
+    const IsphStepStats& st = solver_.last_stats();
+    const IsphPhaseSeconds& after = solver_.phase_seconds();
+    auto stat = [&](const char* name, double value) {
+      auto* s = reply.add_stats();
+      s->set_name(name);
+      s->set_value(value);
+    };
+    stat("ppe_iterations", st.ppe_iterations);
+    stat("ppe_residual", st.ppe_residual);
+    stat("ppe_unknowns", static_cast<double>(st.unknowns));
+    stat("surface_particles", static_cast<double>(st.surface_particles));
+    stat("density_error_mean", st.density_error_mean);
+    stat("density_error_max", st.density_error_max);
+    stat("max_speed", st.max_speed);
+    stat("seconds_neighbours", after.neighbours - before.neighbours);
+    stat("seconds_ppe_assembly", after.assembly - before.assembly);
+    stat("seconds_ppe_solve", after.solve - before.solve);
+    stat("seconds_other", after.other - before.other);
+    reply.set_compute_seconds(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return reply;
+  }
+
+  std::string checkpoint(const std::string& path) override {
+    io::StateWriter file(path);
+    file.attribute("code", std::string("isph"));
+    file.attribute("frames_written", static_cast<std::int64_t>(frames_->frames_written()));
+    solver_.write_state(file);
+    return file.commit();
+  }
+
+  v1::RestoreReply restore(const v1::RestoreRequest& request) override {
+    io::StateReader file(request.path(), request.checksum());
+    if (file.text("code") != "isph") {
+      throw PartnerFailure(v1::Error::CODE_IO, "checkpoint '" + request.path() + "' was written by '" +
+                                                   file.text("code") + "', not by isph");
+    }
+    try {
+      solver_.read_state(file);
+    } catch (const IsphError& e) {
+      throw PartnerFailure(v1::Error::CODE_IO, e.what());
+    }
+    frames_->resume(static_cast<std::uint64_t>(file.integer("frames_written")));
+    v1::RestoreReply reply;
+    reply.set_step(request.step());
+    reply.set_time(request.time());
+    reply.set_max_stable_dt(solver_.stable_dt());
+    return reply;
+  }
+
+ private:
+  // On a numerical failure the state is kept for inspection rather than lost.
+  std::string dump(std::uint64_t step) {
+    const std::string path = output_dir_ + "/fluid_failure_step_" + std::to_string(step) + ".h5";
+    try {
+      io::StateWriter file(path);
+      file.attribute("code", std::string("isph"));
+      solver_.write_state(file);
+      file.commit();
+      return "; state dumped to " + path;
+    } catch (const std::exception& e) {
+      return std::string("; the state dump failed too: ") + e.what();
+    }
+  }
+
+  void write_frame(std::uint64_t step) {
+    const auto& p = solver_.particles();
+    const std::size_t n = p.size();
+    std::vector<double> x[3], v[3], surface(n), boundary(n);
+    for (int a = 0; a < D; ++a) {
+      x[a].resize(n);
+      v[a].resize(n);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int a = 0; a < D; ++a) {
+        x[a][i] = p.position[i](a);
+        v[a][i] = p.velocity[i](a);
+      }
+      surface[i] = p.free_surface[i];
+      boundary[i] = p.is_fluid(i) ? 0.0 : 1.0;
+    }
+    std::vector<const std::vector<double>*> position, velocity;
+    for (int a = 0; a < D; ++a) {
+      position.push_back(&x[a]);
+      velocity.push_back(&v[a]);
+    }
+    frames_->write(step, solver_.time(), p.id, position,
+                   {{"velocity", velocity},
+                    {"pressure", {&p.pressure}},
+                    {"density", {&p.density}},
+                    {"porosity", {&p.porosity}},
+                    {"free_surface", {&surface}},
+                    {"boundary", {&boundary}}});
+  }
+
+  IsphSolver<D> solver_;
+  std::string output_dir_;
+  std::optional<io::FrameWriter> frames_;
+};
+
+class IsphPartner : public protocol::PartnerHandler {
+ public:
+  v1::InitReply init(const v1::InitRequest& request) override {
+    if (request.threads() > 0) omp_set_num_threads(static_cast<int>(request.threads()));
+    try {
+      const auto scene = scene::Scene::parse(
+          request.scene_yaml(), request.scene_path(),
+          scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
+      if (scene.dimension() == 2) session_ = std::make_unique<SessionD<2>>(scene);
+      else session_ = std::make_unique<SessionD<3>>(scene);
+    } catch (const scene::SceneError& e) {
+      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
+    } catch (const IsphError& e) {
+      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
+    }
+    return session_->init(request.output_dir(), request.solids());
+  }
+  v1::AdvanceReply advance(const v1::AdvanceRequest& request) override { return ready().advance(request); }
+  v1::CheckpointReply checkpoint(const v1::CheckpointRequest& request) override {
+    v1::CheckpointReply reply;
+    reply.set_path(request.path());
+    reply.set_checksum(ready().checkpoint(request.path()));
+    return reply;
+  }
+  v1::RestoreReply restore(const v1::RestoreRequest& request) override { return ready().restore(request); }
+
+ private:
+  Session& ready() {
+    if (!session_) throw PartnerFailure(v1::Error::CODE_UNEXPECTED, "request before Init");
+    return *session_;
+  }
+  std::unique_ptr<Session> session_;
+};
+
+}  // namespace
+}  // namespace cosim::isph
+
+int main() {
+  cosim::protocol::PartnerIdentity identity;
+  identity.role = cosim::v1::ROLE_FLUID;
+  identity.code_name = "isph";
+  identity.code_version = "0.1.0";
+  identity.capabilities = {"checkpoint", "moving-walls", "porous-zones"};
+  cosim::isph::IsphPartner partner;
+  return cosim::protocol::serve_partner(identity, partner);
+}

@@ -1,0 +1,151 @@
+// Stabilized incompressible SPH (Asai et al. 2012) on Akbari's unified free-surface/seepage
+// equation (paper Eqs. 6-10, 13-20). One step is a projection:
+//   predictor  v* = v + dt (eps/C_r) (g/eps + nu_E lap v - a v - b |v| v)   (resistance implicit)
+//   PPE        <lap p> = C_r/eps (rho0_bar/dt <div v*> + alpha eps (rho0_bar - <rho_bar>)/dt^2)
+//   corrector  v = v* - dt (eps/C_r) grad p / rho_bar;  x += dt v / eps.
+// Velocities are Darcy velocities v_bar = eps v_f; particles move with v_f (DESIGN.md s. 4).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cosim/common/cell_grid.hpp"
+#include "cosim/isph/fluid_particles.hpp"
+#include "cosim/isph/kernel.hpp"
+#include "cosim/isph/pressure_poisson_solver.hpp"
+
+namespace cosim::io {
+class StateWriter;
+class StateReader;
+}  // namespace cosim::io
+
+namespace cosim::isph {
+
+// A state the solver refuses to continue from; the message names particle, quantity and step.
+class IsphError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A fixed porous region of the fluid domain (rubble mound, porous dam).
+template <int D>
+struct PorousZone {
+  Vec<D> lo, hi;
+  double porosity = 1.0;  // eps
+  double d50 = 0.0;       // m, mean grain size D50
+};
+
+// Akbari's resistance coefficients (Eqs. 9-10).
+struct PorousResistance {
+  double alpha_c = 200.0;
+  double beta_c = 1.1;
+};
+
+// A box-shaped wall moving at a constant velocity from start_time (the gate).
+template <int D>
+struct MovingWall {
+  Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();  // m, at t = 0
+  Vec<D> velocity = Vec<D>::Zero();  // m/s
+  double start_time = 0.0;           // s
+};
+
+template <int D>
+struct IsphSettings {
+  Vec<D> gravity = Vec<D>::Zero();
+  double density = 1000.0;         // rho_f, kg/m^3
+  double viscosity = 1e-6;         // nu_w, m^2/s
+  bool viscous = true;             // the viscous term is a named effect
+  std::optional<double> smagorinsky;  // sub-particle-scale turbulence constant C_s
+  KernelType kernel = KernelType::WendlandC2;
+  double spacing = 0.0;            // dx, m
+  double smoothing_ratio = 1.3;    // h / dx
+  double relaxation = 0.01;        // alpha of Eq. 20
+  double free_surface_threshold = 0.97;  // <rho_bar> / rho0_bar below this: p = 0
+  double cfl = 0.25;
+  double shifting = 0.0;  // A of Fickian particle shifting; 0: off
+  bool corrected_gradient = false;  // true: renormalized difference gradient instead of Eq. 14
+  PpeSolverType solver = PpeSolverType::CgIncompleteCholesky;
+  double solver_tolerance = 1e-8;
+  int solver_max_iterations = 2000;
+  std::vector<PorousZone<D>> porous_zones;  // none: clear fluid, porosity code not run
+  PorousResistance resistance;
+  Vec<D> tank_lo = Vec<D>::Zero(), tank_hi = Vec<D>::Zero();  // the fluid domain (tank walls)
+  Vec<D> domain_lo = Vec<D>::Zero(), domain_hi = Vec<D>::Zero();  // a fluid particle outside stops the run
+};
+
+struct IsphStepStats {
+  int ppe_iterations = 0;
+  double ppe_residual = 0.0;
+  std::size_t unknowns = 0;
+  std::size_t surface_particles = 0;
+  double density_error_mean = 0.0;  // over interior fluid particles, (<rho> - rho0) / rho0
+  double density_error_max = 0.0;
+  double max_speed = 0.0;  // m/s, interstitial
+};
+
+struct IsphPhaseSeconds {
+  double neighbours = 0.0;
+  double assembly = 0.0;
+  double solve = 0.0;
+  double other = 0.0;
+};
+
+template <int D>
+class IsphSolver {
+ public:
+  IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles, std::vector<MovingWall<D>> walls);
+
+  // Largest stable step for the current state (s): CFL, viscous and body-force limits.
+  double stable_dt() const;
+  void step(double dt);  // throws IsphError / PpeError
+
+  const FluidParticles<D>& particles() const { return p_; }
+  const IsphSettings<D>& settings() const { return s_; }
+  const Kernel<D>& kernel() const { return kernel_; }
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  const IsphStepStats& last_stats() const { return stats_; }
+  const IsphPhaseSeconds& phase_seconds() const { return seconds_; }
+  std::vector<std::string> active_terms() const;
+
+  void write_state(io::StateWriter& file) const;
+  void read_state(const io::StateReader& file);
+
+ private:
+  void find_neighbours();
+  void update_porosity();
+  void update_density_and_surface();
+  void predict(double dt);
+  void solve_pressure(double dt);
+  void correct(double dt);
+  void keep_out_of_walls();
+  void check_state() const;
+  double zone_porosity(const Vec<D>& x) const;
+  double zone_d50(const Vec<D>& x) const;
+  Vec<D> wall_velocity(int wall) const;
+
+  IsphSettings<D> s_;
+  FluidParticles<D> p_;
+  std::vector<MovingWall<D>> walls_;
+  Kernel<D> kernel_;
+  CellGrid<D> grid_;
+  PressurePoissonSolver ppe_;
+  // Neighbour lists (CSR), rebuilt every step: pair k of particle i is j = nbr_[k], with
+  // r_ij = x_i - x_j, W_ij and F_ij = dW/dr / r (so grad_i W_ij = F_ij r_ij).
+  std::vector<std::size_t> nbr_start_;
+  std::vector<int> nbr_;
+  std::vector<Vec<D>> nbr_r_;
+  std::vector<double> nbr_w_, nbr_f_;
+  std::vector<Vec<D>> predicted_;  // v*
+  std::vector<Vec<D>> shift_;      // particle shifting of this step
+  std::vector<double> eddy_viscosity_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  IsphStepStats stats_;
+  IsphPhaseSeconds seconds_;
+};
+
+}  // namespace cosim::isph

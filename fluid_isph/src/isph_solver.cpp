@@ -1,0 +1,574 @@
+#include "cosim/isph/isph_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <cstdlib>
+
+#include "cosim/common/hdf5_io.hpp"
+
+namespace cosim::isph {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Eq. 7: inertia coefficient.
+double inertia_coefficient(double eps) { return 1.0 + 0.34 * (1.0 - eps) / eps; }
+
+template <int D>
+std::string format(const Vec<D>& v) {
+  std::ostringstream out;
+  out << '(';
+  for (int a = 0; a < D; ++a) out << (a ? ", " : "") << v(a);
+  out << ')';
+  return out.str();
+}
+
+}  // namespace
+
+KernelType kernel_from_name(const std::string& name) {
+  if (name == "wendland_c2") return KernelType::WendlandC2;
+  if (name == "cubic_spline") return KernelType::CubicSpline;
+  if (name == "quintic_spline") return KernelType::QuinticSpline;
+  throw std::invalid_argument("unknown kernel '" + name + "'");
+}
+
+template <int D>
+IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
+                          std::vector<MovingWall<D>> walls)
+    : s_(std::move(settings)),
+      p_(std::move(particles)),
+      walls_(std::move(walls)),
+      kernel_(s_.kernel, s_.smoothing_ratio * s_.spacing),
+      ppe_(s_.solver, s_.solver_tolerance, s_.solver_max_iterations) {
+  eddy_viscosity_.assign(p_.size(), 0.0);
+  // Each dummy mirrors the pressure of its nearest wall particle (the geometry is rigid, so the
+  // pairing is fixed).
+  CellGrid<D> grid;
+  grid.build(p_.position, 2.0 * kernel_.support());
+  for (std::size_t d = p_.fluid_count; d < p_.size(); ++d) {
+    if (!p_.is_dummy(d)) continue;
+    double best = std::numeric_limits<double>::infinity();
+    grid.for_each_near(p_.position[d], [&](int j) {
+      const std::size_t w = static_cast<std::size_t>(j);
+      if (p_.is_fluid(w) || p_.is_dummy(w)) return;
+      const double dist = (p_.position[w] - p_.position[d]).squaredNorm();
+      if (dist < best) {
+        best = dist;
+        p_.anchor[d] = static_cast<long>(w);
+      }
+    });
+  }
+  update_porosity();
+}
+
+template <int D>
+std::vector<std::string> IsphSolver<D>::active_terms() const {
+  std::vector<std::string> terms{"gravity", "pressure projection (PPE: " + ppe_solver_name(s_.solver) + ")"};
+  if (s_.relaxation > 0) terms.push_back("density relaxation (Eq. 20, alpha = " + std::to_string(s_.relaxation) + ")");
+  if (s_.viscous) terms.push_back("viscosity (Eq. 15)");
+  if (s_.smagorinsky) terms.push_back("sub-particle-scale turbulence (Smagorinsky)");
+  if (!s_.porous_zones.empty()) terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
+  if (!walls_.empty()) terms.push_back("moving walls");
+  if (s_.shifting > 0) terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
+  return terms;
+}
+
+template <int D>
+double IsphSolver<D>::zone_porosity(const Vec<D>& x) const {
+  for (const auto& z : s_.porous_zones) {
+    if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.porosity;
+  }
+  return 1.0;
+}
+
+template <int D>
+double IsphSolver<D>::zone_d50(const Vec<D>& x) const {
+  for (const auto& z : s_.porous_zones) {
+    if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.d50;
+  }
+  return 0.0;
+}
+
+template <int D>
+Vec<D> IsphSolver<D>::wall_velocity(int wall) const {
+  if (wall < 0) return Vec<D>::Zero();
+  const auto& w = walls_[static_cast<std::size_t>(wall)];
+  return time_ >= w.start_time ? w.velocity : Vec<D>::Zero();
+}
+
+template <int D>
+void IsphSolver<D>::find_neighbours() {
+  const auto t0 = Clock::now();
+  const std::size_t n = p_.size();
+  const double support = kernel_.support();
+  grid_.build(p_.position, support);
+  nbr_start_.assign(n + 1, 0);
+  std::vector<std::size_t> count(n, 0);
+  // Fluid and wall particles see everything; dummy particles need no neighbours.
+  auto visit = [&](std::size_t i, auto&& use) {
+    if (p_.is_dummy(i)) return;
+    const Vec<D> xi = p_.position[i];
+    grid_.for_each_near(xi, [&](int j) {
+      if (static_cast<std::size_t>(j) == i) return;
+      const Vec<D> r = xi - p_.position[j];
+      const double r2 = r.squaredNorm();
+      if (r2 >= support * support) return;
+      use(j, r, r2);
+    });
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t c = 0;
+    visit(i, [&](int, const Vec<D>&, double) { ++c; });
+    count[i] = c;
+  }
+  for (std::size_t i = 0; i < n; ++i) nbr_start_[i + 1] = nbr_start_[i] + count[i];
+  const std::size_t pairs = nbr_start_[n];
+  nbr_.resize(pairs);
+  nbr_r_.resize(pairs);
+  nbr_w_.resize(pairs);
+  nbr_f_.resize(pairs);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t k = nbr_start_[i];
+    visit(i, [&](int j, const Vec<D>& r, double r2) {
+      const double dist = std::sqrt(r2);
+      nbr_[k] = j;
+      nbr_r_[k] = r;
+      nbr_w_[k] = kernel_.w(dist);
+      nbr_f_[k] = dist > 0 ? kernel_.dw_dr(dist) / dist : 0.0;
+      ++k;
+    });
+  }
+  seconds_.neighbours += since(t0);
+}
+
+template <int D>
+void IsphSolver<D>::update_porosity() {
+  if (s_.porous_zones.empty()) return;  // clear fluid: eps = 1 everywhere, nothing to compute
+  const std::size_t n = p_.size();
+  if (nbr_start_.size() != n + 1) {
+    for (std::size_t i = 0; i < n; ++i) p_.porosity[i] = zone_porosity(p_.position[i]);
+    return;
+  }
+  // Kernel-smoothed zone porosity, so that eps and the coefficients of Eqs. 7-10 vary over a
+  // kernel width instead of jumping at the zone face.
+  std::vector<double> eps(p_.fluid_count);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    double num = kernel_.w(0.0) * zone_porosity(p_.position[i]);
+    double den = kernel_.w(0.0);
+    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+      num += nbr_w_[k] * zone_porosity(p_.position[nbr_[k]]);
+      den += nbr_w_[k];
+    }
+    eps[i] = num / den;
+  }
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.porosity[i] = eps[i];
+  for (std::size_t i = p_.fluid_count; i < n; ++i) p_.porosity[i] = zone_porosity(p_.position[i]);
+}
+
+template <int D>
+void IsphSolver<D>::update_density_and_surface() {
+  const double w0 = kernel_.w(0.0);
+  std::size_t surface = 0;
+  double err_sum = 0.0, err_max = 0.0;
+  std::size_t interior = 0;
+#pragma omp parallel for schedule(static) reduction(+ : surface, err_sum, interior) reduction(max : err_max)
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.is_dummy(i)) continue;
+    double rho = p_.mass[i] * w0;
+    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) rho += p_.mass[nbr_[k]] * nbr_w_[k];
+    p_.density[i] = rho;  // <rho_bar_i>, Eq. 24 in particle form
+    const double target = p_.porosity[i] * s_.density;
+    const bool at_surface = rho < s_.free_surface_threshold * target;
+    p_.free_surface[i] = at_surface;
+    if (!p_.is_fluid(i)) continue;  // a dry wall particle: p = 0 like the free surface
+    if (at_surface) {
+      ++surface;
+    } else {
+      const double e = (rho - target) / target;
+      err_sum += e;
+      err_max = std::max(err_max, std::abs(e));
+      ++interior;
+    }
+  }
+  stats_.surface_particles = surface;
+  stats_.density_error_mean = interior ? err_sum / static_cast<double>(interior) : 0.0;
+  stats_.density_error_max = err_max;
+}
+
+template <int D>
+void IsphSolver<D>::predict(double dt) {
+  const double eta2 = 0.01 * kernel_.h() * kernel_.h();
+  const double rho0 = s_.density;
+  const std::size_t nf = p_.fluid_count;
+  predicted_.resize(p_.size());
+  for (std::size_t j = nf; j < p_.size(); ++j) predicted_[j] = wall_velocity(p_.moving_wall[j]);
+  if (s_.smagorinsky) {
+    // Sub-particle-scale eddy viscosity nu_t = (C_s dx)^2 sqrt(2 S:S).
+    const double cs_dx = *s_.smagorinsky * s_.spacing;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < nf; ++i) {
+      Eigen::Matrix<double, D, D> grad = Eigen::Matrix<double, D, D>::Zero();
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        const Vec<D> vj = p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
+        const double vol = p_.mass[j] / (p_.porosity[j] * rho0);
+        grad += vol * (vj - p_.velocity[i]) * (nbr_f_[k] * nbr_r_[k]).transpose();
+      }
+      const Eigen::Matrix<double, D, D> strain = 0.5 * (grad + grad.transpose());
+      eddy_viscosity_[i] = cs_dx * cs_dx * std::sqrt(2.0 * (strain.array() * strain.array()).sum());
+    }
+  }
+  const bool porous = !s_.porous_zones.empty();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < nf; ++i) {
+    const double eps = p_.porosity[i];
+    const double cr = porous ? inertia_coefficient(eps) : 1.0;
+    const double rho_i = eps * rho0;
+    Vec<D> rate = s_.gravity / cr;  // (eps / C_r) g / eps
+    if (s_.viscous || s_.smagorinsky) {
+      Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        const double rho_j = p_.porosity[j] * rho0;
+        const Vec<D> vj = p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
+        const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
+                                   nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+        lap += coefficient * (p_.velocity[i] - vj);
+      }
+      const double nu_e = ((s_.viscous ? s_.viscosity : 0.0) + eddy_viscosity_[i]) / eps;  // Eq. 8
+      rate += (eps / cr) * nu_e * lap;
+    }
+    Vec<D> v = p_.velocity[i] + dt * rate;
+    if (porous && eps < 1.0) {
+      // Eqs. 9-10, implicit: the drag of a dense medium is far stiffer than the flow.
+      const double d50 = std::max(zone_d50(p_.position[i]), 1e-12);
+      const double one_minus = 1.0 - eps;
+      const double a = s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus / (eps * eps * eps * d50 * d50);
+      const double b = s_.resistance.beta_c * one_minus / (eps * eps * eps * d50);
+      v /= 1.0 + dt * (eps / cr) * (a + b * p_.velocity[i].norm());
+    }
+    predicted_[i] = v;
+  }
+}
+
+template <int D>
+void IsphSolver<D>::solve_pressure(double dt) {
+  auto t0 = Clock::now();
+  const double eta2 = 0.01 * kernel_.h() * kernel_.h();
+  const double rho0 = s_.density;
+  const bool porous = !s_.porous_zones.empty();
+  const std::size_t n = p_.size();
+  std::vector<long> unknown(n, -1);
+  long count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!p_.is_dummy(i) && !p_.free_surface[i]) unknown[i] = count++;
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(nbr_.size() + static_cast<std::size_t>(count));
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count);
+  Eigen::VectorXd x(count);
+  std::vector<std::vector<Eigen::Triplet<double>>> rows(static_cast<std::size_t>(count));
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const long row = unknown[i];
+    if (row < 0) continue;
+    const double eps = p_.porosity[i];
+    const double rho_i = eps * rho0;  // rho0_bar of particle i
+    double divergence = 0.0;          // Eq. 13
+    double diagonal = 0.0;
+    auto& entries = rows[static_cast<std::size_t>(row)];
+    entries.clear();
+    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+      const Vec<D> grad = nbr_f_[k] * nbr_r_[k];
+      divergence += p_.mass[j] * (predicted_[j] - predicted_[i]).dot(grad);
+      const double rho_j = p_.porosity[j] * rho0;
+      // Eq. 15 with the masses averaged, so the matrix is symmetric (exact for equal masses).
+      const double c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) *
+                       nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+      // Dummies stay out of the Laplacian: the matrix is symmetric positive definite for every
+      // solver, and all solvers see the same system.
+      if (p_.is_dummy(j)) continue;
+      diagonal -= c;
+      if (unknown[j] >= 0) entries.emplace_back(row, unknown[j], c);  // else p_j = 0
+    }
+    divergence /= rho_i;
+    entries.emplace_back(row, row, diagonal);
+    const double cr = porous ? inertia_coefficient(eps) : 1.0;
+    // Eq. 20
+    const double source = cr / eps * (rho_i / dt * divergence +
+                                      s_.relaxation * eps * (rho_i - p_.density[i]) / (dt * dt));
+    rhs(row) = -source;
+    x(row) = p_.pressure[i];  // warm start
+  }
+  for (const auto& r : rows) triplets.insert(triplets.end(), r.begin(), r.end());
+  SparseMatrix a(count, count);
+  a.setFromTriplets(triplets.begin(), triplets.end());
+  seconds_.assembly += since(t0);
+  t0 = Clock::now();
+  PpeResult result;
+  try {
+    result = ppe_.solve(a, rhs, x);
+  } catch (const PpeError& e) {
+    seconds_.solve += since(t0);
+    throw IsphError(std::string(e.what()) + " at step " + std::to_string(steps_) + " (t = " +
+                    std::to_string(time_) + " s)");
+  }
+  seconds_.solve += since(t0);
+  stats_.ppe_iterations = result.iterations;
+  stats_.ppe_residual = result.residual;
+  stats_.unknowns = static_cast<std::size_t>(count);
+  for (std::size_t i = 0; i < n; ++i) p_.pressure[i] = unknown[i] >= 0 ? x(unknown[i]) : 0.0;
+  // Dummies: the pressure of their wall particle plus the hydrostatic difference, so that the
+  // pressure gradient near a wall sees a complete kernel.
+  for (std::size_t d = p_.fluid_count; d < n; ++d) {
+    if (!p_.is_dummy(d) || p_.anchor[d] < 0) continue;
+    const std::size_t w = static_cast<std::size_t>(p_.anchor[d]);
+    p_.pressure[d] = p_.pressure[w] > 0.0
+                         ? p_.pressure[w] + rho0 * s_.gravity.dot(p_.position[d] - p_.position[w])
+                         : 0.0;
+  }
+}
+
+template <int D>
+void IsphSolver<D>::correct(double dt) {
+  const double rho0 = s_.density;
+  const bool porous = !s_.porous_zones.empty();
+  double max_speed = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_speed)
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    const double eps = p_.porosity[i];
+    const double rho_i = eps * rho0;
+    Vec<D> grad = Vec<D>::Zero();
+    if (s_.corrected_gradient) {
+      // First-order consistent gradient: differences of p, renormalized by the kernel's moment
+      // matrix B. Exact for a linear pressure field even where the kernel is truncated (the free
+      // surface), where Eq. 14 pushes surface particles out of the water.
+      Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        const double volume = p_.mass[j] / (p_.porosity[j] * rho0);
+        const Vec<D> gw = nbr_f_[k] * nbr_r_[k];
+        grad += volume * (p_.pressure[j] - p_.pressure[i]) * gw;
+        moment -= volume * gw * nbr_r_[k].transpose();
+      }
+      const double det = moment.determinant();
+      if (std::abs(det) > 1e-3) grad = moment.transpose().inverse() * grad;  // else: too few neighbours
+    } else {
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {  // Eq. 14
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        const double rho_j = p_.porosity[j] * rho0;
+        grad += p_.mass[j] * (p_.pressure[j] / (rho_j * rho_j) + p_.pressure[i] / (rho_i * rho_i)) *
+                (nbr_f_[k] * nbr_r_[k]);
+      }
+      grad *= rho_i;
+    }
+    const double cr = porous ? inertia_coefficient(eps) : 1.0;
+    p_.velocity[i] = predicted_[i] - dt * (eps / cr) * grad / rho_i;
+    max_speed = std::max(max_speed, p_.velocity[i].norm() / eps);
+  }
+  stats_.max_speed = max_speed;
+  if (s_.shifting > 0.0) {
+    // Fickian particle shifting (Lind et al. 2012): move particles down the gradient of their
+    // kernel concentration, by A h^2 grad C per step, so that the lattice relaxes to a uniform
+    // disordered arrangement instead of buckling; at the free surface only along it.
+    const double amount = s_.shifting * kernel_.h() * kernel_.h();
+    const double limit = 0.1 * s_.spacing;
+    shift_.assign(p_.fluid_count, Vec<D>::Zero());
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+      Vec<D> grad_c = Vec<D>::Zero();
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        grad_c += p_.mass[j] / (p_.porosity[j] * rho0) * nbr_f_[k] * nbr_r_[k];
+      }
+      Vec<D> shift = -amount * grad_c;
+      if (p_.free_surface[i] && grad_c.norm() > 0) {
+        const Vec<D> normal = grad_c.normalized();
+        shift -= shift.dot(normal) * normal;
+      }
+      if (shift.norm() > limit) shift *= limit / shift.norm();
+      shift_[i] = shift;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    p_.position[i] += dt * p_.velocity[i] / p_.porosity[i];  // interstitial velocity
+    if (s_.shifting > 0.0) p_.position[i] += shift_[i];
+  }
+  for (std::size_t b = p_.fluid_count; b < p_.size(); ++b) {
+    const Vec<D> v = wall_velocity(p_.moving_wall[b]);
+    p_.velocity[b] = v;
+    p_.position[b] += dt * v;
+  }
+  time_ += dt;
+  keep_out_of_walls();
+}
+
+template <int D>
+void IsphSolver<D>::keep_out_of_walls() {
+  // Free-surface particles carry p = 0 and so feel no wall pressure: a jet along the floor or a
+  // splash onto a wall could pass through the boundary layers. The walls are known exactly,
+  // so a fluid particle that comes closer than dx/2 is put back at dx/2 with its velocity into
+  // the wall removed.
+  const double gap = 0.5 * s_.spacing;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    Vec<D>& x = p_.position[i];
+    Vec<D>& v = p_.velocity[i];
+    for (int a = 0; a < D; ++a) {
+      if (x(a) < s_.tank_lo(a) + gap) {
+        x(a) = s_.tank_lo(a) + gap;
+        v(a) = std::max(v(a), 0.0);
+      } else if (x(a) > s_.tank_hi(a) - gap) {
+        x(a) = s_.tank_hi(a) - gap;
+        v(a) = std::min(v(a), 0.0);
+      }
+    }
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const auto& wall = walls_[w];
+      const Vec<D> shift = wall.velocity * std::max(0.0, time_ - wall.start_time);
+      const Vec<D> lo = wall.lo + shift - Vec<D>::Constant(gap), hi = wall.hi + shift + Vec<D>::Constant(gap);
+      if (!((x.array() > lo.array()).all() && (x.array() < hi.array()).all())) continue;
+      int axis = 0;
+      double depth = std::numeric_limits<double>::infinity();
+      bool to_high = false;
+      for (int a = 0; a < D; ++a) {
+        if (x(a) - lo(a) < depth) { depth = x(a) - lo(a); axis = a; to_high = false; }
+        if (hi(a) - x(a) < depth) { depth = hi(a) - x(a); axis = a; to_high = true; }
+      }
+      const double wall_v = wall_velocity(static_cast<int>(w))(axis);
+      x(axis) = to_high ? hi(axis) : lo(axis);
+      v(axis) = to_high ? std::max(v(axis), wall_v) : std::min(v(axis), wall_v);
+    }
+  }
+}
+
+template <int D>
+void IsphSolver<D>::check_state() const {
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    const char* what = !p_.position[i].allFinite()   ? "position"
+                       : !p_.velocity[i].allFinite() ? "velocity"
+                       : !std::isfinite(p_.pressure[i]) ? "pressure"
+                                                        : nullptr;
+    std::ostringstream text;
+    if (what) {
+      text << "fluid particle id " << p_.id[i] << ": " << what << " is not finite at step " << steps_
+           << " (t = " << time_ << " s); likely cause: a time step above the CFL limit";
+      throw IsphError(text.str());
+    }
+    const Vec<D>& x = p_.position[i];
+    if ((x.array() < s_.domain_lo.array()).any() || (x.array() > s_.domain_hi.array()).any()) {
+      text << "fluid particle id " << p_.id[i] << " left the tank at step " << steps_ << " (t = "
+           << time_ << " s), position " << format<D>(x) << ", velocity " << format<D>(p_.velocity[i])
+           << "; likely cause: a step too large for the wall layers to stop it";
+      throw IsphError(text.str());
+    }
+  }
+}
+
+template <int D>
+double IsphSolver<D>::stable_dt() const {
+  const double h = kernel_.h();
+  double v_max = 0.0;
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) v_max = std::max(v_max, p_.velocity[i].norm() / p_.porosity[i]);
+  for (const auto& w : walls_) v_max = std::max(v_max, w.velocity.norm());
+  double dt = std::numeric_limits<double>::infinity();
+  if (v_max > 0) dt = std::min(dt, s_.cfl * h / v_max);
+  double nu_max = s_.viscous ? s_.viscosity : 0.0;
+  for (double nu_t : eddy_viscosity_) nu_max = std::max(nu_max, (s_.viscous ? s_.viscosity : 0.0) + nu_t);
+  double eps_min = 1.0;
+  for (const auto& z : s_.porous_zones) eps_min = std::min(eps_min, z.porosity);
+  if (nu_max > 0) dt = std::min(dt, 0.125 * h * h * eps_min / nu_max);
+  const double g = s_.gravity.norm();
+  if (g > 0) dt = std::min(dt, 0.25 * std::sqrt(h / g));
+  return dt;
+}
+
+template <int D>
+void IsphSolver<D>::step(double dt) {
+  find_neighbours();
+  auto t0 = Clock::now();
+  update_porosity();
+  update_density_and_surface();
+  predict(dt);
+  seconds_.other += since(t0);
+  solve_pressure(dt);
+  t0 = Clock::now();
+  correct(dt);
+  ++steps_;
+  seconds_.other += since(t0);
+  check_state();
+}
+
+namespace {
+
+template <int D>
+std::vector<double> flatten(const std::vector<Vec<D>>& values) {
+  std::vector<double> out;
+  out.reserve(values.size() * D);
+  for (const auto& v : values) {
+    for (int a = 0; a < D; ++a) out.push_back(v(a));
+  }
+  return out;
+}
+
+template <int D>
+void unflatten(const std::vector<double>& flat, std::vector<Vec<D>>& values, const std::string& what,
+               const std::string& path) {
+  if (flat.size() != values.size() * D) {
+    throw IsphError("checkpoint '" + path + "': dataset '" + what + "' has the wrong size");
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    for (int a = 0; a < D; ++a) values[i](a) = flat[i * D + a];
+  }
+}
+
+}  // namespace
+
+template <int D>
+void IsphSolver<D>::write_state(io::StateWriter& file) const {
+  file.attribute("dimension", static_cast<std::int64_t>(D));
+  file.attribute("time", time_);
+  file.attribute("steps", static_cast<std::int64_t>(steps_));
+  file.attribute("fluid_count", static_cast<std::int64_t>(p_.fluid_count));
+  file.put("ids", p_.id);
+  file.put("position", flatten<D>(p_.position), D);
+  file.put("velocity", flatten<D>(p_.velocity), D);
+  file.put("pressure", p_.pressure);
+  file.put("eddy_viscosity", eddy_viscosity_);
+}
+
+template <int D>
+void IsphSolver<D>::read_state(const io::StateReader& file) {
+  if (file.integer("dimension") != D ||
+      static_cast<std::size_t>(file.integer("fluid_count")) != p_.fluid_count ||
+      file.u64s("ids") != p_.id) {
+    throw IsphError("checkpoint '" + file.path() + "' holds other particles than the scene");
+  }
+  time_ = file.number("time");
+  steps_ = static_cast<std::uint64_t>(file.integer("steps"));
+  unflatten<D>(file.doubles("position"), p_.position, "position", file.path());
+  unflatten<D>(file.doubles("velocity"), p_.velocity, "velocity", file.path());
+  p_.pressure = file.doubles("pressure");
+  eddy_viscosity_ = file.doubles("eddy_viscosity");
+  if (p_.pressure.size() != p_.size() || eddy_viscosity_.size() != p_.size()) {
+    throw IsphError("checkpoint '" + file.path() + "': pressure has the wrong size");
+  }
+  // Porosity and density follow from the positions; recompute them as a step would.
+  find_neighbours();
+  update_porosity();
+  update_density_and_surface();
+}
+
+template class IsphSolver<2>;
+template class IsphSolver<3>;
+
+}  // namespace cosim::isph

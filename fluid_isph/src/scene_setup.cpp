@@ -1,0 +1,179 @@
+#include "cosim/isph/scene_setup.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace cosim::isph {
+namespace {
+
+template <int D>
+Vec<D> to_vec(const YAML::Node& node) {
+  const auto v = scene::as_vector(node);
+  Vec<D> out;
+  for (int a = 0; a < D; ++a) out(a) = v[a];
+  return out;
+}
+
+std::string where(const scene::Scene& scene, const YAML::Node& node, const std::string& key) {
+  std::ostringstream out;
+  out << scene.path() << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1 << ": key '"
+      << key << "': ";
+  return out.str();
+}
+
+// Lattice points (lo + (k + 1/2) dx) inside [lo, hi].
+template <int D>
+std::vector<Vec<D>> lattice(const Vec<D>& lo, const Vec<D>& hi, double dx) {
+  Eigen::Array<long, D, 1> n;
+  for (int a = 0; a < D; ++a) n(a) = std::max(0L, static_cast<long>(std::floor((hi(a) - lo(a)) / dx + 1e-9)));
+  std::vector<Vec<D>> points;
+  const long total = n.prod();
+  points.reserve(static_cast<std::size_t>(std::max(0L, total)));
+  for (long k = 0; k < total; ++k) {
+    long rest = k;
+    Vec<D> x;
+    for (int a = 0; a < D; ++a) {
+      x(a) = lo(a) + (static_cast<double>(rest % n(a)) + 0.5) * dx;
+      rest /= n(a);
+    }
+    points.push_back(x);
+  }
+  return points;
+}
+
+}  // namespace
+
+template <int D>
+IsphSolver<D> build_solver(const scene::Scene& scene) {
+  const YAML::Node fluid = scene.root()["fluid"];
+  const YAML::Node tank = scene.root()["geometry"]["tank"];
+  if (!tank) {
+    throw IsphError(scene.path() + ": key 'geometry.tank': the fluid needs a tank (its walls hold the fluid)");
+  }
+  IsphSettings<D> s;
+  s.gravity = to_vec<D>(scene.root()["gravity"]);
+  s.density = fluid["density"].as<double>();
+  s.viscosity = fluid["kinematic_viscosity"].as<double>();
+  s.viscous = fluid["viscosity"].as<bool>() && s.viscosity > 0;
+  if (const double cs = fluid["smagorinsky"].as<double>(); cs > 0) s.smagorinsky = cs;
+  s.kernel = kernel_from_name(fluid["kernel"].as<std::string>());
+  s.spacing = fluid["particle_spacing"].as<double>();
+  if (!(s.spacing > 0)) {
+    throw IsphError(where(scene, fluid["particle_spacing"], "fluid.particle_spacing") +
+                    "must be greater than 0 m for the isph solver");
+  }
+  s.smoothing_ratio = fluid["smoothing_ratio"].as<double>();
+  s.relaxation = fluid["relaxation"].as<double>();
+  s.free_surface_threshold = fluid["free_surface_threshold"].as<double>();
+  s.cfl = fluid["cfl"].as<double>();
+  s.shifting = fluid["shifting"].as<double>();
+  s.corrected_gradient = fluid["pressure_gradient"].as<std::string>() == "corrected";
+  s.solver = ppe_solver_from_name(fluid["ppe"]["solver"].as<std::string>());
+  s.solver_tolerance = fluid["ppe"]["tolerance"].as<double>();
+  s.solver_max_iterations = fluid["ppe"]["max_iterations"].as<int>();
+  s.resistance = {fluid["resistance"]["alpha_c"].as<double>(), fluid["resistance"]["beta_c"].as<double>()};
+  for (const auto& z : fluid["porous_zones"]) {
+    s.porous_zones.push_back({to_vec<D>(z["min"]), to_vec<D>(z["max"]), z["porosity"].as<double>(),
+                              z["d50"].as<double>()});
+  }
+  const Vec<D> lo = to_vec<D>(tank["min"]), hi = to_vec<D>(tank["max"]);
+  const double dx = s.spacing;
+  const int layers = fluid["boundary_layers"].as<int>();
+  s.tank_lo = lo;
+  s.tank_hi = hi;
+  s.domain_lo = lo.array() - layers * dx;
+  s.domain_hi = hi.array() + layers * dx;
+  // Particle masses are scaled so that the density sum on a full lattice is exactly rho0: the
+  // raw sum over a lattice overshoots by about 1 % (Wendland, h = 1.3 dx), which the
+  // density-relaxation term would otherwise read as compression and push the fluid apart.
+  const Kernel<D> kernel(s.kernel, s.smoothing_ratio * dx);
+  double lattice_sum = 0.0;
+  const long reach = static_cast<long>(std::ceil(kernel.support() / dx)) + 1;
+  for (long k = 0; k < std::pow(2 * reach + 1, D); ++k) {
+    long rest = k;
+    Vec<D> r;
+    for (int a = 0; a < D; ++a) {
+      r(a) = static_cast<double>(rest % (2 * reach + 1) - reach) * dx;
+      rest /= 2 * reach + 1;
+    }
+    lattice_sum += kernel.w(r.norm());
+  }
+  const double cell = std::pow(dx, D) / (lattice_sum * std::pow(dx, D));
+  auto zone_eps = [&](const Vec<D>& x) {
+    for (const auto& z : s.porous_zones) {
+      if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.porosity;
+    }
+    return 1.0;
+  };
+
+  // Gate box, widened to `layers` particles if it is thinner.
+  std::optional<std::pair<Vec<D>, Vec<D>>> gate;
+  std::vector<MovingWall<D>> walls;
+  if (const YAML::Node g = scene.root()["geometry"]["gate"]) {
+    Vec<D> glo = to_vec<D>(g["min"]), ghi = to_vec<D>(g["max"]);
+    for (int a = 0; a < D; ++a) {
+      const double need = layers * dx;
+      if (ghi(a) - glo(a) < need) {
+        const double mid = 0.5 * (glo(a) + ghi(a));
+        glo(a) = mid - 0.5 * need;
+        ghi(a) = mid + 0.5 * need;
+      }
+    }
+    gate = std::make_pair(glo, ghi);
+    walls.push_back({to_vec<D>(g["min"]), to_vec<D>(g["max"]), to_vec<D>(g["velocity"]),
+                     g["start_time"].as<double>()});
+  }
+
+  FluidParticles<D> p;
+  std::uint64_t next_id = 0;
+  for (std::size_t r = 0; r < fluid["regions"].size(); ++r) {
+    const YAML::Node region = fluid["regions"][r];
+    const std::string key = "fluid.regions[" + std::to_string(r) + "]";
+    const Vec<D> rlo = to_vec<D>(region["min"]), rhi = to_vec<D>(region["max"]);
+    if ((rlo.array() < lo.array() - 1e-12).any() || (rhi.array() > hi.array() + 1e-12).any()) {
+      throw IsphError(where(scene, region, key) + "the fluid region reaches outside the tank");
+    }
+    for (const auto& x : lattice<D>(rlo, rhi, dx)) {
+      if (gate && (x.array() > gate->first.array() - 0.5 * dx).all() &&
+          (x.array() < gate->second.array() + 0.5 * dx).all()) {
+        throw IsphError(where(scene, region, key) + "the fluid region overlaps the gate at " +
+                        [&] {
+                          std::ostringstream o;
+                          o << x.transpose();
+                          return o.str();
+                        }());
+      }
+      p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell);  // Eq. 25: m constant
+    }
+  }
+  if (p.size() == 0) {
+    throw IsphError(where(scene, fluid, "fluid.regions") + "no fluid particle: add a region");
+  }
+  p.fluid_count = p.size();
+
+  // Tank walls: `layers` layers of boundary particles outside each face, corners included.
+  const Vec<D> outer_lo = lo.array() - layers * dx, outer_hi = hi.array() + layers * dx;
+  for (const auto& x : lattice<D>(outer_lo, outer_hi, dx)) {
+    const bool inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
+    if (inside) continue;
+    // The layer touching the tank (within one spacing of it) is wall, the rest dummy.
+    const bool wall = (x.array() > lo.array() - dx).all() && (x.array() < hi.array() + dx).all();
+    p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell, -1, !wall);
+  }
+  if (gate) {
+    for (const auto& x : lattice<D>(gate->first, gate->second, dx)) {
+      if ((x.array() > lo.array()).all() && (x.array() < hi.array()).all()) {
+        // The outer shell of the gate faces the fluid; its core is dummy.
+        const bool core = (x.array() > gate->first.array() + dx).all() &&
+                          (x.array() < gate->second.array() - dx).all();
+        p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell, 0, core);
+      }
+    }
+  }
+  return IsphSolver<D>(std::move(s), std::move(p), std::move(walls));
+}
+
+template IsphSolver<2> build_solver<2>(const scene::Scene&);
+template IsphSolver<3> build_solver<3>(const scene::Scene&);
+
+}  // namespace cosim::isph
