@@ -126,7 +126,7 @@ class SessionD : public Session {
  private:
   // On a numerical failure the state is kept for inspection rather than lost.
   std::string dump(std::uint64_t step) {
-    const std::string path = output_dir_ + "/fluid_failure_step_" + std::to_string(step) + ".h5";
+    const std::string path = output_dir_ + "/failure_fluid_step_" + std::to_string(step) + ".h5";
     try {
       io::StateWriter file(path);
       file.attribute("code", std::string("isph"));

@@ -26,8 +26,10 @@ scene::Key fluid_section_schema() {
                      .meaning("smoothing kernel W"));
   keys.push_back(Key::number("smoothing_ratio").above(0.5).at_most(3).fallback("1.3").meaning(
       "smoothing length h / dx"));
-  keys.push_back(Key::number("relaxation").at_least(0).at_most(1).fallback("0.01").meaning(
-      "alpha of the density-relaxation source term (Eq. 20); set by the hydrostatic test"));
+  keys.push_back(Key::number("relaxation").at_least(0).at_most(1).fallback("0.2").meaning(
+      "alpha of the density-relaxation source term (Eq. 20). The default comes from the "
+      "hydrostatic and dam-break scans of docs/validation.md (the paper's 0.01 lets the "
+      "interior compress by 1.7 %)"));
   keys.push_back(Key::number("free_surface_threshold").above(0).at_most(1).fallback("0.97").meaning(
       "a particle whose density falls below this fraction of its reference is on the free "
       "surface (p = 0)"));

@@ -333,18 +333,23 @@ class Coupler {
     double dt = dt_max_;
     if (fluid_dt_ < dt * (1.0 - 1e-12)) {
       if (!adaptive_) {
-        throw std::runtime_error("the fluid partner needs a step of at most " +
-                                 std::to_string(fluid_dt_) + " s for stability but time.dt is " +
-                                 std::to_string(dt_max_) + " s and time.adaptive is false");
+        throw std::runtime_error(fmt::format(
+            "the fluid partner needs a step of at most {:.6g} s for stability but time.dt is "
+            "{:.6g} s and time.adaptive is false", fluid_dt_, dt_max_));
       }
       dt = fluid_dt_;
     }
     if (dt < dt_min_) {
-      throw std::runtime_error("the fluid partner needs a step of " + std::to_string(dt) +
-                               " s, below time.dt_min = " + std::to_string(dt_min_) +
-                               " s: the run is stopped rather than continued on a collapsing step");
+      throw std::runtime_error(fmt::format(
+          "the fluid partner needs a step of {:.6g} s, below time.dt_min = {:.6g} s: the run is "
+          "stopped rather than continued on a collapsing step", dt, dt_min_));
     }
-    return std::min(dt, t_end_ - time_);
+    // Never end on a sliver of a step: a solver whose source terms scale with 1/dt^2 (the
+    // density relaxation of ISPH) would see a pressure spike. Two steps of at least dt/2 instead.
+    const double remaining = t_end_ - time_;
+    if (remaining <= dt) return remaining;
+    if (remaining < 2.0 * dt) return 0.5 * remaining;
+    return dt;
   }
 
   std::uint32_t choose_subcycles(double dt) const {

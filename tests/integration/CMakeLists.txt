@@ -25,6 +25,10 @@ set(CASES
   integration_dem_subcycles
   fault_dem_initial_overlap
   fault_dem_step_above_limit
+  restart_isph_bitwise
+  integration_isph_fluid_only
+  fault_isph_ppe_not_converging
+  fault_isph_region_outside_tank
   scene_cli_refuses_bad_scene)
 foreach(case ${CASES})
   string(REGEX REPLACE "^([a-z]+)_(.*)$" "\\1.\\2" test_name ${case})

@@ -383,6 +383,51 @@ def fault_dem_step_above_limit(bindir):
     run.cleanup()
 
 
+def restart_isph_bitwise(bindir):
+    """The ISPH fluid: positions, velocities and the pressure (the PPE's warm start) must all
+    survive the checkpoint."""
+    straight = Run(bindir, "isph_dam_break_small.yaml", "straight")
+    straight()
+    straight.expect_exit(0)
+    split = Run(bindir, "isph_dam_break_small.yaml", "split")
+    split("--stop-at-step", "37")
+    split.expect_exit(0)
+    split(restart=split.latest_manifest())
+    split.expect_exit(0)
+    same_bits(straight.final_state("fluid"), split.final_state("fluid"), "isph final checkpoint")
+    straight.cleanup()
+    split.cleanup()
+
+
+def integration_isph_fluid_only(bindir):
+    run = Run(bindir, "isph_dam_break_small.yaml")
+    run()
+    run.expect_exit(0)
+    run.expect_log("fluid partner 'isph'", "pressure projection", "no 'solid' section")
+    metrics = run.metrics()
+    check(np.all(metrics["fluidppe_residual"] < 1e-7), "a PPE solve did not converge")
+    check(np.all(metrics["fluidppe_iterations"] >= 1), "no PPE iterations recorded")
+    frames = os.listdir(os.path.join(run.run_dir, "frames"))
+    check("fluid.xdmf" in frames and "fluid_000005.h5" in frames, "frames: %s" % sorted(frames))
+    run.cleanup()
+
+
+def fault_isph_ppe_not_converging(bindir):
+    run = _fault(bindir, "isph_ppe_not_converging.yaml", 3, "fluid partner 'isph'",
+                 "pressure Poisson solve with 'cg_jacobi' failed", "after 1 iterations",
+                 "state dumped to")
+    dumps = [f for f in os.listdir(os.path.join(run.run_dir, "frames")) if f.startswith("failure_fluid")]
+    check(dumps, "no state dump was written")
+    run.cleanup()
+
+
+def fault_isph_region_outside_tank(bindir):
+    run = _fault(bindir, "isph_region_outside_tank.yaml", 3,
+                 "isph_region_outside_tank.yaml:11:7: key 'fluid.regions[0]'",
+                 "reaches outside the tank")
+    run.cleanup()
+
+
 # ---- scene ----------------------------------------------------------------------------------
 
 def scene_cli_refuses_bad_scene(bindir):

@@ -6,3 +6,9 @@ target_link_libraries(dem_validation PRIVATE dem_core dem_schema GTest::gtest_ma
 target_compile_definitions(dem_validation PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dem_validation TEST_PREFIX "validation.dem." DISCOVERY_TIMEOUT 30
                      PROPERTIES TIMEOUT 600)
+
+add_executable(fluid_validation fluid/fluid_validation_test.cpp)
+target_link_libraries(fluid_validation PRIVATE isph_core isph_schema GTest::gtest_main)
+target_compile_definitions(fluid_validation PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fluid_validation TEST_PREFIX "validation.fluid." DISCOVERY_TIMEOUT 30
+                     PROPERTIES TIMEOUT 600)

@@ -62,7 +62,7 @@ struct IsphSettings {
   KernelType kernel = KernelType::WendlandC2;
   double spacing = 0.0;            // dx, m
   double smoothing_ratio = 1.3;    // h / dx
-  double relaxation = 0.01;        // alpha of Eq. 20
+  double relaxation = 0.2;         // alpha of Eq. 20
   double free_surface_threshold = 0.97;  // <rho_bar> / rho0_bar below this: p = 0
   double cfl = 0.25;
   double shifting = 0.0;  // A of Fickian particle shifting; 0: off

@@ -26,7 +26,7 @@ class Kernel {
         break;
       case KernelType::QuinticSpline:
         support_ = 3.0 * h;
-        sigma_ = (D == 2 ? 7.0 / (478.0 * M_PI) : 3.0 / (359.0 * M_PI)) / hd;
+        sigma_ = (D == 2 ? 7.0 / (478.0 * M_PI) : 1.0 / (120.0 * M_PI)) / hd;
         break;
     }
   }

@@ -1,0 +1,13 @@
+# A small ISPH dam break (dx = 10 mm, 200 particles) for restart and integration tests.
+dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.1, dt: 1.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.4, 0.3]}
+fluid:
+  executable: isph
+  particle_spacing: 0.01
+  regions:
+    - {min: [0, 0], max: [0.1, 0.2]}
+output: {frame_interval: 0.02, progress: off}
+checkpoint: {interval: 0.05}

@@ -1,0 +1,14 @@
+# The PPE limited to one CG iteration: isph must stop, naming solver, residual and iterations.
+dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.1, dt: 1.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.4, 0.3]}
+fluid:
+  executable: isph
+  particle_spacing: 0.01
+  ppe: {solver: cg_jacobi, max_iterations: 1}
+  regions:
+    - {min: [0, 0], max: [0.1, 0.2]}
+output: {frame_interval: 0.02, progress: off}
+checkpoint: {interval: 0.05}

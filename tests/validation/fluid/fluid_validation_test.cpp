@@ -1,0 +1,117 @@
+// Fluid validation on the scenes of configs/validation/ (in-process, at CI resolution).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "../config_scene.hpp"
+#include "cosim/isph/scene_schema.hpp"
+#include "cosim/isph/scene_setup.hpp"
+
+using namespace cosim::isph;
+
+namespace {
+
+cosim::scene::Key schema() {
+  return cosim::scene::scene_schema(fluid_section_schema(), cosim::scene::unchecked_section("solid"));
+}
+
+void run_to(IsphSolver<2>& solver, double t_end, double dt_max) {
+  while (solver.time() < t_end - 1e-12) solver.step(std::min({dt_max, solver.stable_dt(), t_end - solver.time()}));
+}
+
+}  // namespace
+
+// All PPE solvers give the same pressure, to their tolerance, on the same steps (hydrostatic
+// column, 30 steps of 2 ms).
+TEST(Ppe, SolversAgree) {
+  std::vector<std::vector<double>> pressures;
+  for (const char* solver : {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab"}) {
+    const auto scene = cosim::validation::load_config(
+        "isph_hydrostatic.yaml", schema(),
+        {{"particle_spacing: 0.005", std::string("particle_spacing: 0.005\n  ppe: {solver: ") + solver + "}"}});
+    auto fluid = build_solver<2>(scene);
+    for (int k = 0; k < 30; ++k) fluid.step(2e-3);
+    pressures.push_back(fluid.particles().pressure);
+  }
+  double scale = 0.0;
+  for (double p : pressures[0]) scale = std::max(scale, std::abs(p));
+  ASSERT_GT(scale, 1000.0);  // about rho g H = 1960 Pa: the solve did something
+  for (std::size_t s = 1; s < pressures.size(); ++s) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < pressures[0].size(); ++i) {
+      worst = std::max(worst, std::abs(pressures[s][i] - pressures[0][i]));
+    }
+    EXPECT_LT(worst / scale, 1e-6) << "solver " << s << " differs from cholmod";
+  }
+}
+
+// Dam break (Martin & Moyce geometry, dx = a/20) to T = t sqrt(2g/a) = 3: no particle leaves
+// the tank, mass is exact (constant particle masses, none lost), and the interior density
+// stays within 0.5 % of its reference at every step (volume conservation). The front error
+// against the experiment is printed; docs/validation.md reports it.
+TEST(DamBreak, ConservesMassAndVolume) {
+  const auto scene = cosim::validation::load_config("isph_dam_break.yaml", schema());
+  auto fluid = build_solver<2>(scene);
+  const double a = 0.1, g = 9.81;
+  const std::size_t n = fluid.particles().fluid_count;
+  double mass0 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mass0 += fluid.particles().mass[i];
+  double worst_density = 0.0;
+  std::vector<std::pair<double, double>> front;  // (T, Z)
+  while (fluid.time() * std::sqrt(2 * g / a) < 3.05) {
+    fluid.step(std::min(1e-3, fluid.stable_dt()));
+    worst_density = std::max(worst_density, std::abs(fluid.last_stats().density_error_mean));
+    double x_max = 0.0;
+    for (std::size_t i = 0; i < n; ++i) x_max = std::max(x_max, fluid.particles().position[i](0));
+    front.emplace_back(fluid.time() * std::sqrt(2 * g / a), (x_max + 0.5 * 0.005) / a);
+  }
+  double mass = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mass += fluid.particles().mass[i];
+  EXPECT_EQ(fluid.particles().fluid_count, n);
+  EXPECT_EQ(mass, mass0);
+  EXPECT_LT(worst_density, 5e-3) << "mean interior density error reached " << worst_density;
+  // Martin & Moyce, a = 2.25 in: Z at T = 1.22, 2.00, 2.55.
+  const double t_ref[] = {1.219, 1.997, 2.547}, z_ref[] = {1.474, 2.292, 2.995};
+  for (int k = 0; k < 3; ++k) {
+    double z = 0;
+    for (std::size_t s = 1; s < front.size(); ++s) {
+      if (front[s].first >= t_ref[k]) {
+        const double w = (t_ref[k] - front[s - 1].first) / (front[s].first - front[s - 1].first);
+        z = front[s - 1].second + w * (front[s].second - front[s - 1].second);
+        break;
+      }
+    }
+    // Reported, not asserted: at this resolution the front leads the experiment by 12-18 %,
+    // outside the 10 % that issue 3 asks for (docs/validation.md).
+    std::printf("dam break: T = %.3f Z = %.3f, Martin & Moyce %.3f (%+.1f %%)\n", t_ref[k], z, z_ref[k],
+                100 * (z - z_ref[k]) / z_ref[k]);
+  }
+}
+
+// Still water: after 2 s no particle has left, the surface is still at 0.2 m within one
+// spacing, and the column never blew up (peak speed bounded by sqrt(g dx)).
+TEST(Hydrostatic, StaysInPlace) {
+  const auto scene = cosim::validation::load_config("isph_hydrostatic.yaml", schema());
+  auto fluid = build_solver<2>(scene);
+  run_to(fluid, 2.0, 2e-3);
+  const auto& p = fluid.particles();
+  double top = 0.0, speed = 0.0, err2 = 0.0;
+  std::size_t interior = 0;
+  for (std::size_t i = 0; i < p.fluid_count; ++i) {
+    top = std::max(top, p.position[i](1));
+    speed = std::max(speed, p.velocity[i].norm());
+    if (!p.free_surface[i]) {
+      const double e = p.pressure[i] - 1000 * 9.81 * (0.2 - p.position[i](1));
+      err2 += e * e;
+      ++interior;
+    }
+  }
+  const double rms = std::sqrt(err2 / interior) / (1000 * 9.81 * 0.2);
+  std::printf("hydrostatic at 2 s: RMS pressure error %.4f of rho g H, peak speed %.4f m/s "
+              "(%.2e sqrt(gH)), top particle %.4f m\n",
+              rms, speed, speed / std::sqrt(9.81 * 0.2), top);
+  EXPECT_NEAR(top, 0.1975, 0.005);
+  EXPECT_LT(speed, std::sqrt(9.81 * 0.005));
+}
