@@ -347,8 +347,8 @@ class Coupler {
     // Never end on a sliver of a step: a solver whose source terms scale with 1/dt^2 (the
     // density relaxation of ISPH) would see a pressure spike. Two steps of at least dt/2 instead.
     const double remaining = t_end_ - time_;
-    if (remaining <= dt) return remaining;
-    if (remaining < 2.0 * dt) return 0.5 * remaining;
+    if (remaining <= dt * (1.0 + 1e-9)) return remaining;
+    if (remaining < (2.0 - 1e-6) * dt) return 0.5 * remaining;
     return dt;
   }
 

@@ -434,7 +434,8 @@ def scene_cli_refuses_bad_scene(bindir):
     run = Run(bindir, "bad_scene_typo.yaml")
     run()
     run.expect_exit(2)
-    run.expect_log("bad_scene_typo.yaml:7:3: key 'fluid.viscosity': unknown key 'viscosity'",
+    run.expect_log("bad_scene_typo.yaml:7:3: key 'fluid.densty': unknown key 'densty' in section "
+                   "'fluid'; did you mean 'density'?",
                    "no partner was started")
     check(not os.path.exists(run.run_dir), "a run folder was created for a refused scene")
     run.cleanup()

@@ -4,4 +4,4 @@ gravity: [0, -9.81]
 time: {end: 0.1, dt: 0.001}
 fluid:
   executable: mock_fluid
-  viscosity: 1.0e-3
+  densty: 998
