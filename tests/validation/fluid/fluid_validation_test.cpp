@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <array>
 #include <fstream>
 
 #include "../config_scene.hpp"
@@ -17,8 +18,14 @@ cosim::scene::Key schema() {
   return cosim::scene::scene_schema(fluid_section_schema(), cosim::scene::unchecked_section("solid"));
 }
 
+// Steps to t_end as cosim would: never a sliver of a step at the end (the density relaxation
+// scales with 1/dt^2), the last two steps split evenly instead.
 void run_to(IsphSolver<2>& solver, double t_end, double dt_max) {
-  while (solver.time() < t_end - 1e-12) solver.step(std::min({dt_max, solver.stable_dt(), t_end - solver.time()}));
+  while (solver.time() < t_end - 1e-12) {
+    const double dt = std::min(dt_max, solver.stable_dt());
+    const double remaining = t_end - solver.time();
+    solver.step(remaining <= dt ? remaining : remaining < 2 * dt ? 0.5 * remaining : dt);
+  }
 }
 
 }  // namespace
@@ -114,4 +121,51 @@ TEST(Hydrostatic, StaysInPlace) {
               rms, speed, speed / std::sqrt(9.81 * 0.2), top);
   EXPECT_NEAR(top, 0.1975, 0.005);
   EXPECT_LT(speed, std::sqrt(9.81 * 0.005));
+}
+
+// Porous dam break of Liu et al. (1999) at dx = 10 mm: water passes through the porous dam
+// (the level behind it rises above the initial 25 mm layer while the reservoir stays above
+// it), no particle is lost, and the RMS distance of the free surface from the five measured
+// profiles is printed (docs/validation.md reports it against the 0.02 m target).
+TEST(PorousDamBreak, WaterSeepsThroughTheDam) {
+  const auto scene = cosim::validation::load_config("isph_porous_dam_break.yaml", schema());
+  auto fluid = build_solver<2>(scene);
+  const std::size_t n = fluid.particles().fluid_count;
+  std::ifstream data(std::string(COSIM_SOURCE_DIR) + "/tests/validation/data/liu_1999_porous_dam_break.csv");
+  std::vector<std::array<double, 3>> measured;
+  for (std::string line; std::getline(data, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+    std::array<double, 3> row{};
+    std::sscanf(line.c_str(), "%lf,%lf,%lf", &row[0], &row[1], &row[2]);
+    measured.push_back(row);
+  }
+  ASSERT_GT(measured.size(), 50u) << "the measured profiles did not load";
+  const double dx = fluid.settings().spacing;
+  auto surface = [&](double x) {  // highest particle within 0.75 dx of x that is not alone
+    const auto& p = fluid.particles();
+    double top = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(p.position[i](0) - x) > 0.75 * dx || p.position[i](1) + 0.5 * dx <= top) continue;
+      int close = 0;
+      for (std::size_t j = 0; j < n && close < 2; ++j) close += (p.position[j] - p.position[i]).norm() < 1.5 * dx;
+      if (close >= 2) top = p.position[i](1) + 0.5 * dx;
+    }
+    return top;
+  };
+  for (double t : {0.35, 0.75, 1.15, 1.55, 1.95}) {
+    run_to(fluid, t, 2e-3);
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& row : measured) {
+      if (std::abs(row[0] - t) > 1e-9) continue;
+      const double e = surface(row[1]) - row[2];
+      sum += e * e;
+      ++count;
+    }
+    std::printf("porous dam break t = %.2f s: RMS free-surface error %.4f m over %d points\n", t,
+                std::sqrt(sum / count), count);
+  }
+  EXPECT_EQ(fluid.particles().fluid_count, n);
+  EXPECT_GT(surface(0.75), 0.04) << "no water came through the dam";
+  EXPECT_GT(surface(0.10), surface(0.75)) << "the reservoir fell below the downstream level";
 }

@@ -1,0 +1,107 @@
+// DEM throughput on the settling case shared with LIGGGHTS and LAMMPS (README.md here):
+// 2.7 mm glass beads from a simple-cubic lattice at 1.1 d with random velocities, Hooke contacts
+// k_n = 3333.36 N/m, k_t = 2/7 k_n, e = 0.5 (the peers' gamma_n), mu = 0.2, dt = 1e-5 s, gravity,
+// six walls. Settles for --settle steps, then times --steps steps and prints particle-steps per
+// second with the split between neighbour search, contacts and integration.
+//   dem_settling --nx 25 --ny 25 --nz 16 [--dim 3] [--threads 2] [--csv out.csv]
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+#include "cosim/dem/dem_solver.hpp"
+
+using namespace cosim::dem;
+
+template <int D>
+int run(int nx, int ny, int nz, int settle, int steps, int threads, const std::string& csv) {
+  omp_set_num_threads(threads);
+  const double d = 2.7e-3, s = 1.1 * d;
+  const int n_layers = D == 3 ? nz : ny;
+  ParticleStore<D> p;
+  std::mt19937_64 random(12345);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  const int depth = D == 3 ? ny : 1;
+  for (int k = 0; k < n_layers; ++k)
+    for (int j = 0; j < depth; ++j)
+      for (int i = 0; i < nx; ++i) {
+        Vec<D> x, v;
+        x(0) = (i + 0.5) * s;
+        if constexpr (D == 3) {
+          x(1) = (j + 0.5) * s;
+          x(2) = (k + 0.5) * s;
+        } else {
+          x(1) = (k + 0.5) * s;
+        }
+        for (int a = 0; a < D; ++a) v(a) = u(random);
+        p.add(p.size(), x, v, d, 2500);
+      }
+  WallSet<D> walls;
+  Vec<D> hi;
+  hi(0) = nx * s;
+  if constexpr (D == 3) {
+    hi(1) = ny * s;
+    hi(2) = (nz + 4) * s;
+  } else {
+    hi(1) = (ny + 4) * s;
+  }
+  for (int a = 0; a < D; ++a) {
+    Vec<D> e = Vec<D>::Zero();
+    e(a) = 1;
+    walls.planes.push_back({"min", Vec<D>::Zero(), e});
+    walls.planes.push_back({"max", hi, -e});
+  }
+  DemSettings<D> settings;
+  settings.gravity = Vec<D>::Zero();
+  settings.gravity(D - 1) = -9.81;
+  ContactLaw law;
+  law.normal_stiffness = 3333.3637;
+  law.restitution = 0.5;
+  law.tangential_stiffness = 2.0 / 7.0 * law.normal_stiffness;
+  law.friction = 0.2;
+  settings.contact = law;
+  DemSolver<D> solver(settings, std::move(p), walls);
+  const double dt = 1e-5;
+  const std::size_t n = solver.particles().size();
+  std::printf("%dD, %zu beads, %d thread(s): settling %d steps ...\n", D, n, threads, settle);
+  for (int k = 0; k < settle; k += 1000) solver.advance(1000 * dt, 1000);
+  const auto before = solver.phase_seconds();
+  const auto contacts = solver.contact_summary();
+  const auto start = std::chrono::steady_clock::now();
+  solver.advance(steps * dt, static_cast<unsigned>(steps));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto after = solver.phase_seconds();
+  const double rate = static_cast<double>(n) * steps / wall;
+  const double nb = after.neighbours - before.neighbours, co = after.contacts - before.contacts,
+               in = after.integration - before.integration;
+  std::printf("  %.3g particle-steps/s (%.2f contacts per bead); neighbours %.0f %%, contacts %.0f %%, "
+              "integration %.0f %%\n",
+              rate, 2.0 * contacts.particle_contacts / n, 100 * nb / wall, 100 * co / wall, 100 * in / wall);
+  if (!csv.empty()) {
+    const bool fresh = !std::ifstream(csv).good();
+    std::ofstream out(csv, std::ios::app);
+    if (fresh) out << "dimension,particles,threads,steps,wall_s,particle_steps_per_s,neighbours_s,contacts_s,integration_s,contacts_per_bead\n";
+    out << D << ',' << n << ',' << threads << ',' << steps << ',' << wall << ',' << rate << ',' << nb << ','
+        << co << ',' << in << ',' << 2.0 * contacts.particle_contacts / n << '\n';
+  }
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"DEM settling benchmark (shared with LIGGGHTS/LAMMPS)"};
+  int nx = 25, ny = 25, nz = 16, dim = 3, threads = 1, settle = 10000, steps = 2000;
+  std::string csv;
+  app.add_option("--nx", nx);
+  app.add_option("--ny", ny);
+  app.add_option("--nz", nz);
+  app.add_option("--dim", dim)->check(CLI::IsMember({2, 3}));
+  app.add_option("--threads", threads);
+  app.add_option("--settle", settle, "steps before timing");
+  app.add_option("--steps", steps, "timed steps");
+  app.add_option("--csv", csv, "append a result row to this CSV");
+  CLI11_PARSE(app, argc, argv);
+  return dim == 2 ? run<2>(nx, ny, nz, settle, steps, threads, csv) : run<3>(nx, ny, nz, settle, steps, threads, csv);
+}

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# DEM throughput: 10k and 50k beads, 2D and 3D, 1 and 2 threads -> bench/results/dem_settling.csv.
+# Runs LIGGGHTS on the same case when the Debian package is installed (run_dem_bench.sh).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+bin="$root/build/bin/dem_settling"
+out="$root/bench/results"
+mkdir -p "$out"
+csv="$out/dem_settling.csv"
+rm -f "$csv"
+for threads in 1 2; do
+  "$bin" --dim 3 --nx 25 --ny 25 --nz 16 --threads $threads --csv "$csv"   # 10k
+  "$bin" --dim 3 --nx 50 --ny 50 --nz 20 --threads $threads --csv "$csv"   # 50k
+  "$bin" --dim 2 --nx 100 --ny 100 --threads $threads --csv "$csv"         # 10k
+  "$bin" --dim 2 --nx 250 --ny 200 --threads $threads --csv "$csv"         # 50k
+done
+if command -v liggghts >/dev/null; then
+  (cd "$root/bench/dem_settling" && ./run_dem_bench.sh)
+else
+  echo "liggghts is not installed (apt-get install liggghts): no side-by-side figure"
+fi
+echo "results: $csv"

@@ -1,0 +1,1 @@
+glass_bead_column_dry.yaml

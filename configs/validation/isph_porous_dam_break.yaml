@@ -1,0 +1,21 @@
+# Dam break through a porous dam of crushed rock: Liu, Lin, Chang & Sakakiyama (1999),
+# J. Waterway Port Coastal Ocean Eng. 125(6):322-330. 2D section, geometry and rock from the
+# paper (tests/validation/data/liu_1999_porous_dam_break.csv): tank 0.89 m x 0.58 m, reservoir
+# 0.29 m wide filled to 0.35 m, a 0.025 m water layer over the whole bottom, porous dam
+# 0.30 <= x <= 0.59 m, D50 = 15.9 mm, porosity 0.49. The gate is removed at t = 0 (not
+# modelled). CI resolution dx = 10 mm; bench/fluid_validation runs dx = 5 mm.
+# validation.fluid.PorousDamBreak: free-surface profiles at t = 0.35 ... 1.95 s within 0.02 m.
+dimension: 2
+gravity: [0, -9.81]
+time: {end: 1.95, dt: 2.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.89, 0.58]}
+fluid:
+  executable: isph
+  particle_spacing: 0.01
+  regions:
+    - {min: [0, 0], max: [0.29, 0.35]}
+    - {min: [0.29, 0], max: [0.89, 0.025]}
+  porous_zones:
+    - {min: [0.30, 0], max: [0.59, 0.58], porosity: 0.49, d50: 0.0159}
+output: {frame_interval: 0.05}
