@@ -63,6 +63,8 @@ int run(int nx, int ny, int nz, int settle, int steps, int threads, const std::s
   law.tangential_stiffness = 2.0 / 7.0 * law.normal_stiffness;
   law.friction = 0.2;
   settings.contact = law;
+  // The peers run dt = 1e-5 s, 1.0005 times our default limit t_c / 20: allow it.
+  settings.steps_per_contact = 19.9;
   DemSolver<D> solver(settings, std::move(p), walls);
   const double dt = 1e-5;
   const std::size_t n = solver.particles().size();
@@ -72,20 +74,25 @@ int run(int nx, int ny, int nz, int settle, int steps, int threads, const std::s
   const auto contacts = solver.contact_summary();
   const auto start = std::chrono::steady_clock::now();
   solver.advance(steps * dt, static_cast<unsigned>(steps));
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto after = solver.phase_seconds();
   const double rate = static_cast<double>(n) * steps / wall;
   const double nb = after.neighbours - before.neighbours, co = after.contacts - before.contacts,
                in = after.integration - before.integration;
-  std::printf("  %.3g particle-steps/s (%.2f contacts per bead); neighbours %.0f %%, contacts %.0f %%, "
-              "integration %.0f %%\n",
-              rate, 2.0 * contacts.particle_contacts / n, 100 * nb / wall, 100 * co / wall, 100 * in / wall);
+  std::printf(
+      "  %.3g particle-steps/s (%.2f contacts per bead); neighbours %.0f %%, contacts %.0f %%, "
+      "integration %.0f %%\n",
+      rate, 2.0 * contacts.particle_contacts / n, 100 * nb / wall, 100 * co / wall,
+      100 * in / wall);
   if (!csv.empty()) {
     const bool fresh = !std::ifstream(csv).good();
     std::ofstream out(csv, std::ios::app);
-    if (fresh) out << "dimension,particles,threads,steps,wall_s,particle_steps_per_s,neighbours_s,contacts_s,integration_s,contacts_per_bead\n";
-    out << D << ',' << n << ',' << threads << ',' << steps << ',' << wall << ',' << rate << ',' << nb << ','
-        << co << ',' << in << ',' << 2.0 * contacts.particle_contacts / n << '\n';
+    if (fresh)
+      out << "dimension,particles,threads,steps,wall_s,particle_steps_per_s,neighbours_s,contacts_"
+             "s,integration_s,contacts_per_bead\n";
+    out << D << ',' << n << ',' << threads << ',' << steps << ',' << wall << ',' << rate << ','
+        << nb << ',' << co << ',' << in << ',' << 2.0 * contacts.particle_contacts / n << '\n';
   }
   return 0;
 }
@@ -103,5 +110,6 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "timed steps");
   app.add_option("--csv", csv, "append a result row to this CSV");
   CLI11_PARSE(app, argc, argv);
-  return dim == 2 ? run<2>(nx, ny, nz, settle, steps, threads, csv) : run<3>(nx, ny, nz, settle, steps, threads, csv);
+  return dim == 2 ? run<2>(nx, ny, nz, settle, steps, threads, csv)
+                  : run<3>(nx, ny, nz, settle, steps, threads, csv);
 }

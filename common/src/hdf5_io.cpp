@@ -28,11 +28,17 @@ void silence_hdf5() {
 template <typename T>
 hid_t native_type();
 template <>
-hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
+hid_t native_type<double>() {
+  return H5T_NATIVE_DOUBLE;
+}
 template <>
-hid_t native_type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
+hid_t native_type<std::uint64_t>() {
+  return H5T_NATIVE_UINT64;
+}
 template <>
-hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
+hid_t native_type<std::int64_t>() {
+  return H5T_NATIVE_INT64;
+}
 
 // Creates the intermediate groups of "a/b/c" as needed.
 hid_t link_creation_plist() {
@@ -47,14 +53,14 @@ void write_dataset(hid_t file, const std::string& path, const std::string& name,
   const hsize_t dims[2] = {columns == 1 ? values.size() : values.size() / columns, columns};
   hid_t space = H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr);
   hid_t lcpl = link_creation_plist();
-  hid_t set = H5Dcreate2(file, name.c_str(), native_type<T>(), space, lcpl, H5P_DEFAULT,
-                         H5P_DEFAULT);
+  hid_t set =
+      H5Dcreate2(file, name.c_str(), native_type<T>(), space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   H5Pclose(lcpl);
   herr_t status = -1;
   if (set >= 0) {
-    status = values.empty() ? 0
-                            : H5Dwrite(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                                       values.data());
+    status = values.empty()
+                 ? 0
+                 : H5Dwrite(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
     H5Dclose(set);
   }
   H5Sclose(space);
@@ -70,8 +76,7 @@ std::vector<T> read_dataset(hid_t file, const std::string& path, const std::stri
   H5Sclose(space);
   std::vector<T> values(static_cast<std::size_t>(count));
   const herr_t status =
-      count == 0 ? 0
-                 : H5Dread(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+      count == 0 ? 0 : H5Dread(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
   H5Dclose(set);
   if (status < 0) fail(path, "cannot read dataset '" + name + "'");
   return values;
@@ -109,7 +114,8 @@ std::string file_checksum(const std::string& path) {
   while (in) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     const auto got = in.gcount();
-    if (got > 0) crc = crc32(crc, reinterpret_cast<const Bytef*>(buffer.data()), static_cast<uInt>(got));
+    if (got > 0)
+      crc = crc32(crc, reinterpret_cast<const Bytef*>(buffer.data()), static_cast<uInt>(got));
   }
   char text[32];
   std::snprintf(text, sizeof text, "crc32:%08lx", crc);
@@ -317,8 +323,8 @@ std::string FrameWriter::grid_entry(std::uint64_t index) const {
       grid << "        <Attribute Name=\"" << name << "\" AttributeType=\""
            << (vector ? "Vector" : "Scalar") << "\" Center=\"Node\">\n"
            << "          <DataItem Dimensions=\"" << n << (vector ? " 3" : "")
-           << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name
-           << ":/fields/" << name << "</DataItem>\n        </Attribute>\n";
+           << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name << ":/fields/"
+           << name << "</DataItem>\n        </Attribute>\n";
     }
     H5Gclose(group);
   }
@@ -333,7 +339,8 @@ void FrameWriter::write_xdmf() const {
   {
     std::ofstream out(temp);
     out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n"
-        << "    <Grid Name=\"" << series_ << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        << "    <Grid Name=\"" << series_
+        << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const auto& g : grids_) out << g;
     out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
     if (!out) throw IoError("cannot write '" + temp + "'");

@@ -73,8 +73,11 @@ class Validator {
 
   void value(YAML::Node node, const Key& key, const std::string& path) {
     switch (key.type) {
-      case Type::Free: return;
-      case Type::Section: section(node, key, path); return;
+      case Type::Free:
+        return;
+      case Type::Section:
+        section(node, key, path);
+        return;
       case Type::SectionList: {
         if (!node.IsSequence()) {
           errors_.add(node.Mark(), path, "expected a list of sections, found " + quote(node));
@@ -98,7 +101,9 @@ class Validator {
         }
         return;
       }
-      case Type::Vector: vector(node, key, path); return;
+      case Type::Vector:
+        vector(node, key, path);
+        return;
       case Type::Boolean: {
         bool flag;
         if (!node.IsScalar() || !YAML::convert<bool>::decode(node, flag)) {
@@ -107,12 +112,13 @@ class Validator {
         return;
       }
       case Type::String:
-        if (!node.IsScalar()) errors_.add(node.Mark(), path, "expected a string, found " + quote(node));
+        if (!node.IsScalar())
+          errors_.add(node.Mark(), path, "expected a string, found " + quote(node));
         return;
       case Type::Choice: {
         if (!node.IsScalar()) {
-          errors_.add(node.Mark(), path, "expected one of " + type_name(key).substr(7) +
-                                             ", found " + quote(node));
+          errors_.add(node.Mark(), path,
+                      "expected one of " + type_name(key).substr(7) + ", found " + quote(node));
           return;
         }
         const std::string& text = node.Scalar();
@@ -120,13 +126,15 @@ class Validator {
           if (c == text) return;
         }
         std::string message = "'" + text + "' is not " + type_name(key);
-        if (auto guess = nearest(text, key.choice_list)) message += "; did you mean '" + *guess + "'?";
+        if (auto guess = nearest(text, key.choice_list))
+          message += "; did you mean '" + *guess + "'?";
         errors_.add(node.Mark(), path, message);
         return;
       }
       case Type::Integer: {
         const auto number = to_number(node);
-        if (!number || std::floor(*number) != *number || node.Scalar().find_first_of(".eE") != std::string::npos) {
+        if (!number || std::floor(*number) != *number ||
+            node.Scalar().find_first_of(".eE") != std::string::npos) {
           errors_.add(node.Mark(), path, "expected an integer, found " + quote(node));
           return;
         }
@@ -148,7 +156,8 @@ class Validator {
  private:
   void vector(YAML::Node node, const Key& key, const std::string& path) {
     if (!node.IsSequence()) {
-      errors_.add(node.Mark(), path, "expected a list of numbers like [0, 1], found " + quote(node));
+      errors_.add(node.Mark(), path,
+                  "expected a list of numbers like [0, 1], found " + quote(node));
       return;
     }
     if (key.length_is_dimension && dimension_ > 0 && static_cast<int>(node.size()) != dimension_) {
@@ -254,6 +263,15 @@ Scene Scene::parse(const std::string& text, const std::string& path, const Key& 
   Validator(errors, scene.dimension_).section(scene.root_, schema, "");
   if (!errors.empty()) throw SceneError(errors.issues());
   return scene;
+}
+
+std::string Scene::location(const YAML::Node& node, const std::string& key) const {
+  SceneIssue issue;
+  issue.file = path_;
+  issue.line = node.Mark().line + 1;
+  issue.column = node.Mark().column + 1;
+  issue.key = key;
+  return issue.format();
 }
 
 std::vector<double> as_vector(const YAML::Node& node) {

@@ -72,10 +72,14 @@ std::optional<std::string> nearest(const std::string& word,
 
 std::string type_name(const Key& key) {
   switch (key.type) {
-    case Type::Boolean: return "boolean";
-    case Type::Integer: return "integer";
-    case Type::Number: return "number";
-    case Type::String: return "string";
+    case Type::Boolean:
+      return "boolean";
+    case Type::Integer:
+      return "integer";
+    case Type::Number:
+      return "number";
+    case Type::String:
+      return "string";
     case Type::Choice: {
       std::string s = "one of ";
       for (std::size_t i = 0; i < key.choice_list.size(); ++i) {
@@ -85,10 +89,14 @@ std::string type_name(const Key& key) {
     }
     case Type::Vector:
       return key.length_is_dimension ? "vector (one number per dimension)" : "list of numbers";
-    case Type::StringList: return "list of strings";
-    case Type::Section: return "section";
-    case Type::SectionList: return "list of sections";
-    case Type::Free: return "any (passed to the partner)";
+    case Type::StringList:
+      return "list of strings";
+    case Type::Section:
+      return "section";
+    case Type::SectionList:
+      return "list of sections";
+    case Type::Free:
+      return "any (passed to the partner)";
   }
   return "?";
 }
@@ -105,9 +113,12 @@ std::string range_text(const Key& key) {
 std::string escape_cell(std::string text) {
   std::string out;
   for (char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -123,9 +134,8 @@ void write_section(const Key& section, const std::string& path, std::ostringstre
       fallback = key.type == Type::Section ? "optional" : "(none)";
     }
     out << "| `" << key.name << "` | " << escape_cell(type_name(key)) << " | "
-        << (key.unit_text.empty() ? "-" : key.unit_text) << " | " << escape_cell(fallback)
-        << " | " << escape_cell(range_text(key)) << " | " << escape_cell(key.meaning_text)
-        << " |\n";
+        << (key.unit_text.empty() ? "-" : key.unit_text) << " | " << escape_cell(fallback) << " | "
+        << escape_cell(range_text(key)) << " | " << escape_cell(key.meaning_text) << " |\n";
   }
   for (const auto& key : section.children) {
     if (key.type == Type::Section || key.type == Type::SectionList) {

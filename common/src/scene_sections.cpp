@@ -18,7 +18,9 @@ std::vector<Key> partner_keys(const std::string& role) {
   };
 }
 
-Key unchecked_section(const std::string& name) { return Key::free(name); }
+Key unchecked_section(const std::string& name) {
+  return Key::free(name);
+}
 
 namespace {
 
@@ -29,9 +31,11 @@ Key time_section() {
                  Key::number("end").unit("s").above(0).required().meaning("simulated end time"),
                  Key::number("dt").unit("s").above(0).required().meaning(
                      "coupling step: the largest step the orchestrator takes"),
-                 Key::boolean("adaptive").fallback("true").meaning(
-                     "shrink the coupling step to what the partners report as stable; when "
-                     "false a partner asking for less than dt stops the run"),
+                 Key::boolean("adaptive")
+                     .fallback("true")
+                     .meaning(
+                         "shrink the coupling step to what the partners report as stable; when "
+                         "false a partner asking for less than dt stops the run"),
                  Key::number("dt_min").unit("s").above(0).fallback("1e-9").meaning(
                      "the run stops when stability needs a smaller coupling step than this"),
              })
@@ -77,20 +81,29 @@ Key geometry_section() {
                      })
                      .fallback("[]")
                      .meaning("extra infinite walls, e.g. an incline")
-                     .checked([](const YAML::Node& node, const std::string& path, ErrorSink& errors) {
+                     .checked([](const YAML::Node& node, const std::string& path,
+                                 ErrorSink& errors) {
                        double norm2 = 0;
                        for (double c : as_vector(node["normal"])) norm2 += c * c;
-                       if (norm2 == 0) errors.add(node["normal"].Mark(), path + ".normal", "is the zero vector");
+                       if (norm2 == 0)
+                         errors.add(node["normal"].Mark(), path + ".normal", "is the zero vector");
                      }),
-                 Key::section("gate",
-                              {
-                                  Key::vector("min").unit("m").required().meaning("lower corner at t = 0"),
-                                  Key::vector("max").unit("m").required().meaning("upper corner at t = 0"),
-                                  Key::vector("velocity").unit("m/s").fallback("0").meaning(
-                                      "constant velocity once moving (the paper pulls it up at 0.68 m/s)"),
-                                  Key::number("start_time").unit("s").at_least(0).fallback("0").meaning(
-                                      "when the gate starts to move"),
-                              })
+                 Key::section(
+                     "gate",
+                     {
+                         Key::vector("min").unit("m").required().meaning("lower corner at t = 0"),
+                         Key::vector("max").unit("m").required().meaning("upper corner at t = 0"),
+                         Key::vector("velocity")
+                             .unit("m/s")
+                             .fallback("0")
+                             .meaning("constant velocity once moving (the paper pulls it up at "
+                                      "0.68 m/s)"),
+                         Key::number("start_time")
+                             .unit("s")
+                             .at_least(0)
+                             .fallback("0")
+                             .meaning("when the gate starts to move"),
+                     })
                      .meaning("A solid box wall that translates at a prescribed velocity: the gate "
                               "holding the column of a dam break.")
                      .checked(box_check),
@@ -112,17 +125,23 @@ Key coupling_section() {
                      .meaning("ipc: Unix sockets in the private run folder; tcp: plain TCP, "
                               "loopback only; curve: TCP encrypted and authenticated with "
                               "CURVE keys, required for any non-loopback address"),
-                 Key::string("address").fallback("127.0.0.1").meaning(
-                     "interface the orchestrator binds for tcp and curve"),
+                 Key::string("address")
+                     .fallback("127.0.0.1")
+                     .meaning("interface the orchestrator binds for tcp and curve"),
                  Key::integer("port").fallback("0").at_least(0).at_most(65535).meaning(
                      "first TCP port (fluid; solid takes the next); 0 picks free ports"),
                  Key::number("timeout").unit("s").above(0).fallback("60").meaning(
                      "longest wait for any partner reply; a partner past it is stopped"),
-                 Key::integer("subcycles").fallback("0").at_least(0).meaning(
-                     "solid steps per coupling step; 0 derives them from the solid's stable "
-                     "step"),
-                 Key::integer("max_message_bytes").fallback("2147483648").above(0).meaning(
-                     "largest message accepted; larger ones are refused"),
+                 Key::integer("subcycles")
+                     .fallback("0")
+                     .at_least(0)
+                     .meaning(
+                         "solid steps per coupling step; 0 derives them from the solid's stable "
+                         "step"),
+                 Key::integer("max_message_bytes")
+                     .fallback("2147483648")
+                     .above(0)
+                     .meaning("largest message accepted; larger ones are refused"),
              })
       .meaning("How the partners are connected and kept in step.")
       .checked([](const YAML::Node& node, const std::string& path, ErrorSink& errors) {
@@ -130,8 +149,9 @@ Key coupling_section() {
         const bool loopback = address == "127.0.0.1" || address == "localhost" || address == "::1";
         if (node["transport"].as<std::string>() == "tcp" && !loopback) {
           errors.add(node["address"].Mark(), path + ".address",
-                     "'" + address + "' is not a loopback address; plain tcp is only allowed "
-                     "on 127.0.0.1, use transport: curve for other interfaces");
+                     "'" + address +
+                         "' is not a loopback address; plain tcp is only allowed "
+                         "on 127.0.0.1, use transport: curve for other interfaces");
         }
       });
 }
@@ -140,10 +160,15 @@ Key output_section() {
   return Key::section(
              "output",
              {
-                 Key::string("directory").fallback("\"\"").meaning(
-                     "run folder; empty: runs/<scene file name> under the working directory"),
-                 Key::number("frame_interval").unit("s").at_least(0).fallback("0").meaning(
-                     "simulated time between output frames; 0: first and last frame only"),
+                 Key::string("directory")
+                     .fallback("\"\"")
+                     .meaning(
+                         "run folder; empty: runs/<scene file name> under the working directory"),
+                 Key::number("frame_interval")
+                     .unit("s")
+                     .at_least(0)
+                     .fallback("0")
+                     .meaning("simulated time between output frames; 0: first and last frame only"),
                  Key::choice("progress", {"auto", "line", "log", "off"})
                      .fallback("auto")
                      .meaning("progress report: a rewritten line on a terminal (auto picks), "
@@ -156,8 +181,11 @@ Key checkpoint_section() {
   return Key::section(
              "checkpoint",
              {
-                 Key::number("interval").unit("s").at_least(0).fallback("0").meaning(
-                     "simulated time between checkpoints; 0: only at the end of the run"),
+                 Key::number("interval")
+                     .unit("s")
+                     .at_least(0)
+                     .fallback("0")
+                     .meaning("simulated time between checkpoints; 0: only at the end of the run"),
                  Key::integer("keep").at_least(1).fallback("2").meaning(
                      "number of most recent checkpoints kept on disk"),
              })
@@ -169,23 +197,26 @@ Key checkpoint_section() {
 Key scene_schema(Key fluid_section, Key solid_section) {
   fluid_section.name = "fluid";
   solid_section.name = "solid";
-  return Key::section(
-             "",
-             {
-                 Key::integer("dimension").required().at_least(2).at_most(3).meaning(
-                     "2 (discs, plane flow) or 3"),
-                 Key::vector("gravity").unit("m/s^2").required().meaning(
-                     "gravitational acceleration"),
-                 time_section(),
-                 geometry_section(),
-                 std::move(fluid_section),
-                 std::move(solid_section),
-                 coupling_section(),
-                 output_section(),
-                 checkpoint_section(),
-             })
-      .meaning("A scene describes one whole run. Omit `fluid` and no fluid process starts; "
-               "omit `solid` and no solid process starts.")
+  return Key::section("",
+                      {
+                          Key::integer("dimension")
+                              .required()
+                              .at_least(2)
+                              .at_most(3)
+                              .meaning("2 (discs, plane flow) or 3"),
+                          Key::vector("gravity").unit("m/s^2").required().meaning(
+                              "gravitational acceleration"),
+                          time_section(),
+                          geometry_section(),
+                          std::move(fluid_section),
+                          std::move(solid_section),
+                          coupling_section(),
+                          output_section(),
+                          checkpoint_section(),
+                      })
+      .meaning(
+          "A scene describes one whole run. Omit `fluid` and no fluid process starts; "
+          "omit `solid` and no solid process starts.")
       .checked([](const YAML::Node& node, const std::string&, ErrorSink& errors) {
         if (!node["fluid"] && !node["solid"]) {
           errors.add(node.Mark(), "", "the scene has neither a 'fluid' nor a 'solid' section");

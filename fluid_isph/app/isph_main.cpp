@@ -9,22 +9,13 @@
 #include "cosim/common/scene_sections.hpp"
 #include "cosim/isph/scene_schema.hpp"
 #include "cosim/isph/scene_setup.hpp"
-#include "cosim/protocol/partner.hpp"
+#include "cosim/protocol/session_partner.hpp"
 
 namespace cosim::isph {
 namespace {
 
 namespace v1 = ::cosim::v1;
 using protocol::PartnerFailure;
-
-class Session {
- public:
-  virtual ~Session() = default;
-  virtual v1::InitReply init(const std::string& output_dir, const v1::SolidState& solids) = 0;
-  virtual v1::AdvanceReply advance(const v1::AdvanceRequest& request) = 0;
-  virtual std::string checkpoint(const std::string& path) = 0;
-  virtual v1::RestoreReply restore(const v1::RestoreRequest& request) = 0;
-};
 
 void refuse_solids(const v1::SolidState& solids) {
   if (solids.ids_size() > 0) {
@@ -41,11 +32,13 @@ v1::SolidForces no_forces(const v1::SolidState& solids) {
 }
 
 template <int D>
-class SessionD : public Session {
+class SessionD : public protocol::PartnerSession {
  public:
   explicit SessionD(const scene::Scene& scene) : solver_(build_solver<D>(scene)) {}
 
-  v1::InitReply init(const std::string& output_dir, const v1::SolidState& solids) override {
+  v1::InitReply init(const v1::InitRequest& request) override {
+    const std::string& output_dir = request.output_dir();
+    const v1::SolidState& solids = request.solids();
     refuse_solids(solids);
     output_dir_ = output_dir;
     frames_.emplace(output_dir, "fluid", D);
@@ -75,11 +68,7 @@ class SessionD : public Session {
     *reply.mutable_forces() = no_forces(request.solids());
     const IsphStepStats& st = solver_.last_stats();
     const IsphPhaseSeconds& after = solver_.phase_seconds();
-    auto stat = [&](const char* name, double value) {
-      auto* s = reply.add_stats();
-      s->set_name(name);
-      s->set_value(value);
-    };
+    auto stat = [&](const char* name, double value) { protocol::add_stat(reply, name, value); };
     stat("ppe_iterations", st.ppe_iterations);
     stat("ppe_residual", st.ppe_residual);
     stat("ppe_unknowns", static_cast<double>(st.unknowns));
@@ -107,8 +96,9 @@ class SessionD : public Session {
   v1::RestoreReply restore(const v1::RestoreRequest& request) override {
     io::StateReader file(request.path(), request.checksum());
     if (file.text("code") != "isph") {
-      throw PartnerFailure(v1::Error::CODE_IO, "checkpoint '" + request.path() + "' was written by '" +
-                                                   file.text("code") + "', not by isph");
+      throw PartnerFailure(v1::Error::CODE_IO, "checkpoint '" + request.path() +
+                                                   "' was written by '" + file.text("code") +
+                                                   "', not by isph");
     }
     try {
       solver_.read_state(file);
@@ -173,39 +163,21 @@ class SessionD : public Session {
   std::optional<io::FrameWriter> frames_;
 };
 
-class IsphPartner : public protocol::PartnerHandler {
- public:
-  v1::InitReply init(const v1::InitRequest& request) override {
-    if (request.threads() > 0) omp_set_num_threads(static_cast<int>(request.threads()));
-    try {
-      const auto scene = scene::Scene::parse(
-          request.scene_yaml(), request.scene_path(),
-          scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
-      if (scene.dimension() == 2) session_ = std::make_unique<SessionD<2>>(scene);
-      else session_ = std::make_unique<SessionD<3>>(scene);
-    } catch (const scene::SceneError& e) {
-      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
-    } catch (const IsphError& e) {
-      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
-    }
-    return session_->init(request.output_dir(), request.solids());
+// Builds the solver for the dimension the scene asks for.
+std::unique_ptr<protocol::PartnerSession> make_session(const v1::InitRequest& request) {
+  if (request.threads() > 0) omp_set_num_threads(static_cast<int>(request.threads()));
+  try {
+    const auto scene = scene::Scene::parse(
+        request.scene_yaml(), request.scene_path(),
+        scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
+    if (scene.dimension() == 2) return std::make_unique<SessionD<2>>(scene);
+    return std::make_unique<SessionD<3>>(scene);
+  } catch (const scene::SceneError& e) {
+    throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
+  } catch (const IsphError& e) {
+    throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
   }
-  v1::AdvanceReply advance(const v1::AdvanceRequest& request) override { return ready().advance(request); }
-  v1::CheckpointReply checkpoint(const v1::CheckpointRequest& request) override {
-    v1::CheckpointReply reply;
-    reply.set_path(request.path());
-    reply.set_checksum(ready().checkpoint(request.path()));
-    return reply;
-  }
-  v1::RestoreReply restore(const v1::RestoreRequest& request) override { return ready().restore(request); }
-
- private:
-  Session& ready() {
-    if (!session_) throw PartnerFailure(v1::Error::CODE_UNEXPECTED, "request before Init");
-    return *session_;
-  }
-  std::unique_ptr<Session> session_;
-};
+}
 
 }  // namespace
 }  // namespace cosim::isph
@@ -216,6 +188,6 @@ int main() {
   identity.code_name = "isph";
   identity.code_version = "0.1.0";
   identity.capabilities = {"checkpoint", "moving-walls", "porous-zones"};
-  cosim::isph::IsphPartner partner;
+  cosim::protocol::SessionPartner partner(cosim::isph::make_session);
   return cosim::protocol::serve_partner(identity, partner);
 }

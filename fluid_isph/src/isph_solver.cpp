@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
-#include <cstdlib>
 
 #include "cosim/common/hdf5_io.hpp"
 
@@ -13,18 +13,13 @@ namespace cosim::isph {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Eq. 7: inertia coefficient.
-double inertia_coefficient(double eps) { return 1.0 + 0.34 * (1.0 - eps) / eps; }
-
-template <int D>
-std::string format(const Vec<D>& v) {
-  std::ostringstream out;
-  out << '(';
-  for (int a = 0; a < D; ++a) out << (a ? ", " : "") << v(a);
-  out << ')';
-  return out.str();
+double inertia_coefficient(double eps) {
+  return 1.0 + 0.34 * (1.0 - eps) / eps;
 }
 
 }  // namespace
@@ -67,13 +62,16 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
 
 template <int D>
 std::vector<std::string> IsphSolver<D>::active_terms() const {
-  std::vector<std::string> terms{"gravity", "pressure projection (PPE: " + ppe_solver_name(s_.solver) + ")"};
-  if (s_.relaxation > 0) terms.push_back("density relaxation (Eq. 20, alpha = " + std::to_string(s_.relaxation) + ")");
+  std::vector<std::string> terms{"gravity",
+                                 "pressure projection (PPE: " + ppe_solver_name(s_.solver) + ")"};
+  if (s_.relaxation > 0)
+    terms.push_back("density relaxation (Eq. 20, alpha = " + std::to_string(s_.relaxation) + ")");
   if (s_.viscous) terms.push_back("viscosity (Eq. 15)");
   if (s_.smagorinsky) terms.push_back("sub-particle-scale turbulence (Smagorinsky)");
   if (!s_.porous_zones.empty()) terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
   if (!walls_.empty()) terms.push_back("moving walls");
-  if (s_.shifting > 0) terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
+  if (s_.shifting > 0)
+    terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
   return terms;
 }
 
@@ -182,7 +180,8 @@ void IsphSolver<D>::update_density_and_surface() {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.is_dummy(i)) continue;
     double rho = p_.mass[i] * w0;
-    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) rho += p_.mass[nbr_[k]] * nbr_w_[k];
+    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k)
+      rho += p_.mass[nbr_[k]] * nbr_w_[k];
     p_.density[i] = rho;  // <rho_bar_i>, Eq. 24 in particle form
     const double target = p_.porosity[i] * s_.density;
     const bool at_surface = rho < s_.free_surface_threshold * target;
@@ -217,7 +216,8 @@ void IsphSolver<D>::predict(double dt) {
       Eigen::Matrix<double, D, D> grad = Eigen::Matrix<double, D, D>::Zero();
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        const Vec<D> vj = p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
+        const Vec<D> vj =
+            p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
         const double vol = p_.mass[j] / (p_.porosity[j] * rho0);
         grad += vol * (vj - p_.velocity[i]) * (nbr_f_[k] * nbr_r_[k]).transpose();
       }
@@ -237,7 +237,8 @@ void IsphSolver<D>::predict(double dt) {
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
         const double rho_j = p_.porosity[j] * rho0;
-        const Vec<D> vj = p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
+        const Vec<D> vj =
+            p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
         const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
                                    nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
         lap += coefficient * (p_.velocity[i] - vj);
@@ -250,7 +251,8 @@ void IsphSolver<D>::predict(double dt) {
       // Eqs. 9-10, implicit: the drag of a dense medium is far stiffer than the flow.
       const double d50 = std::max(zone_d50(p_.position[i]), 1e-12);
       const double one_minus = 1.0 - eps;
-      const double a = s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus / (eps * eps * eps * d50 * d50);
+      const double a = s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus /
+                       (eps * eps * eps * d50 * d50);
       const double b = s_.resistance.beta_c * one_minus / (eps * eps * eps * d50);
       v /= 1.0 + dt * (eps / cr) * (a + b * p_.velocity[i].norm());
     }
@@ -303,8 +305,9 @@ void IsphSolver<D>::solve_pressure(double dt) {
     entries.emplace_back(row, row, diagonal);
     const double cr = porous ? inertia_coefficient(eps) : 1.0;
     // Eq. 20
-    const double source = cr / eps * (rho_i / dt * divergence +
-                                      s_.relaxation * eps * (rho_i - p_.density[i]) / (dt * dt));
+    const double source =
+        cr / eps *
+        (rho_i / dt * divergence + s_.relaxation * eps * (rho_i - p_.density[i]) / (dt * dt));
     rhs(row) = -source;
     x(row) = p_.pressure[i];  // warm start
   }
@@ -318,8 +321,8 @@ void IsphSolver<D>::solve_pressure(double dt) {
     result = ppe_.solve(a, rhs, x);
   } catch (const PpeError& e) {
     seconds_.solve += since(t0);
-    throw IsphError(std::string(e.what()) + " at step " + std::to_string(steps_) + " (t = " +
-                    std::to_string(time_) + " s)");
+    throw IsphError(std::string(e.what()) + " at step " + std::to_string(steps_) +
+                    " (t = " + std::to_string(time_) + " s)");
   }
   seconds_.solve += since(t0);
   stats_.ppe_iterations = result.iterations;
@@ -360,7 +363,8 @@ void IsphSolver<D>::correct(double dt) {
         moment -= volume * gw * nbr_r_[k].transpose();
       }
       const double det = moment.determinant();
-      if (std::abs(det) > 1e-3) grad = moment.transpose().inverse() * grad;  // else: too few neighbours
+      if (std::abs(det) > 1e-3)
+        grad = moment.transpose().inverse() * grad;  // else: too few neighbours
     } else {
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {  // Eq. 14
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
@@ -435,14 +439,23 @@ void IsphSolver<D>::keep_out_of_walls() {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const auto& wall = walls_[w];
       const Vec<D> shift = wall.velocity * std::max(0.0, time_ - wall.start_time);
-      const Vec<D> lo = wall.lo + shift - Vec<D>::Constant(gap), hi = wall.hi + shift + Vec<D>::Constant(gap);
+      const Vec<D> lo = wall.lo + shift - Vec<D>::Constant(gap),
+                   hi = wall.hi + shift + Vec<D>::Constant(gap);
       if (!((x.array() > lo.array()).all() && (x.array() < hi.array()).all())) continue;
       int axis = 0;
       double depth = std::numeric_limits<double>::infinity();
       bool to_high = false;
       for (int a = 0; a < D; ++a) {
-        if (x(a) - lo(a) < depth) { depth = x(a) - lo(a); axis = a; to_high = false; }
-        if (hi(a) - x(a) < depth) { depth = hi(a) - x(a); axis = a; to_high = true; }
+        if (x(a) - lo(a) < depth) {
+          depth = x(a) - lo(a);
+          axis = a;
+          to_high = false;
+        }
+        if (hi(a) - x(a) < depth) {
+          depth = hi(a) - x(a);
+          axis = a;
+          to_high = true;
+        }
       }
       const double wall_v = wall_velocity(static_cast<int>(w))(axis);
       x(axis) = to_high ? hi(axis) : lo(axis);
@@ -454,20 +467,21 @@ void IsphSolver<D>::keep_out_of_walls() {
 template <int D>
 void IsphSolver<D>::check_state() const {
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {
-    const char* what = !p_.position[i].allFinite()   ? "position"
-                       : !p_.velocity[i].allFinite() ? "velocity"
+    const char* what = !p_.position[i].allFinite()      ? "position"
+                       : !p_.velocity[i].allFinite()    ? "velocity"
                        : !std::isfinite(p_.pressure[i]) ? "pressure"
                                                         : nullptr;
     std::ostringstream text;
     if (what) {
-      text << "fluid particle id " << p_.id[i] << ": " << what << " is not finite at step " << steps_
-           << " (t = " << time_ << " s); likely cause: a time step above the CFL limit";
+      text << "fluid particle id " << p_.id[i] << ": " << what << " is not finite at step "
+           << steps_ << " (t = " << time_ << " s); likely cause: a time step above the CFL limit";
       throw IsphError(text.str());
     }
     const Vec<D>& x = p_.position[i];
     if ((x.array() < s_.domain_lo.array()).any() || (x.array() > s_.domain_hi.array()).any()) {
-      text << "fluid particle id " << p_.id[i] << " left the tank at step " << steps_ << " (t = "
-           << time_ << " s), position " << format<D>(x) << ", velocity " << format<D>(p_.velocity[i])
+      text << "fluid particle id " << p_.id[i] << " left the tank at step " << steps_
+           << " (t = " << time_ << " s), position " << to_string<D>(x) << ", velocity "
+           << to_string<D>(p_.velocity[i])
            << "; likely cause: a step too large for the wall layers to stop it";
       throw IsphError(text.str());
     }
@@ -478,12 +492,14 @@ template <int D>
 double IsphSolver<D>::stable_dt() const {
   const double h = kernel_.h();
   double v_max = 0.0;
-  for (std::size_t i = 0; i < p_.fluid_count; ++i) v_max = std::max(v_max, p_.velocity[i].norm() / p_.porosity[i]);
+  for (std::size_t i = 0; i < p_.fluid_count; ++i)
+    v_max = std::max(v_max, p_.velocity[i].norm() / p_.porosity[i]);
   for (const auto& w : walls_) v_max = std::max(v_max, w.velocity.norm());
   double dt = std::numeric_limits<double>::infinity();
   if (v_max > 0) dt = std::min(dt, s_.cfl * h / v_max);
   double nu_max = s_.viscous ? s_.viscosity : 0.0;
-  for (double nu_t : eddy_viscosity_) nu_max = std::max(nu_max, (s_.viscous ? s_.viscosity : 0.0) + nu_t);
+  for (double nu_t : eddy_viscosity_)
+    nu_max = std::max(nu_max, (s_.viscous ? s_.viscosity : 0.0) + nu_t);
   double eps_min = 1.0;
   for (const auto& z : s_.porous_zones) eps_min = std::min(eps_min, z.porosity);
   if (nu_max > 0) dt = std::min(dt, 0.125 * h * h * eps_min / nu_max);
@@ -521,8 +537,8 @@ std::vector<double> flatten(const std::vector<Vec<D>>& values) {
 }
 
 template <int D>
-void unflatten(const std::vector<double>& flat, std::vector<Vec<D>>& values, const std::string& what,
-               const std::string& path) {
+void unflatten(const std::vector<double>& flat, std::vector<Vec<D>>& values,
+               const std::string& what, const std::string& path) {
   if (flat.size() != values.size() * D) {
     throw IsphError("checkpoint '" + path + "': dataset '" + what + "' has the wrong size");
   }

@@ -18,11 +18,16 @@ PpeSolverType ppe_solver_from_name(const std::string& name) {
 
 std::string ppe_solver_name(PpeSolverType type) {
   switch (type) {
-    case PpeSolverType::Cholmod: return "cholmod";
-    case PpeSolverType::Umfpack: return "umfpack";
-    case PpeSolverType::CgJacobi: return "cg_jacobi";
-    case PpeSolverType::CgIncompleteCholesky: return "cg_ic";
-    case PpeSolverType::BiCgStab: return "bicgstab";
+    case PpeSolverType::Cholmod:
+      return "cholmod";
+    case PpeSolverType::Umfpack:
+      return "umfpack";
+    case PpeSolverType::CgJacobi:
+      return "cg_jacobi";
+    case PpeSolverType::CgIncompleteCholesky:
+      return "cg_ic";
+    case PpeSolverType::BiCgStab:
+      return "bicgstab";
   }
   return "?";
 }
@@ -36,8 +41,12 @@ struct PressurePoissonSolver::Impl {
   Eigen::BiCGSTAB<SparseMatrix> bicgstab;
 };
 
-PressurePoissonSolver::PressurePoissonSolver(PpeSolverType type, double tolerance, int max_iterations)
-    : type_(type), tolerance_(tolerance), max_iterations_(max_iterations), impl_(std::make_unique<Impl>()) {}
+PressurePoissonSolver::PressurePoissonSolver(PpeSolverType type, double tolerance,
+                                             int max_iterations)
+    : type_(type),
+      tolerance_(tolerance),
+      max_iterations_(max_iterations),
+      impl_(std::make_unique<Impl>()) {}
 PressurePoissonSolver::~PressurePoissonSolver() = default;
 PressurePoissonSolver::PressurePoissonSolver(PressurePoissonSolver&&) noexcept = default;
 PressurePoissonSolver& PressurePoissonSolver::operator=(PressurePoissonSolver&&) noexcept = default;
@@ -74,7 +83,9 @@ PpeResult PressurePoissonSolver::solve(const SparseMatrix& a, const Eigen::Vecto
       result.iterations = 1;
       break;
     }
-    case PpeSolverType::CgJacobi: iterative(impl_->cg_jacobi); break;
+    case PpeSolverType::CgJacobi:
+      iterative(impl_->cg_jacobi);
+      break;
     case PpeSolverType::CgIncompleteCholesky: {
       Impl::ColMatrix col = a;
       impl_->cg_ic.setTolerance(tolerance_);
@@ -87,10 +98,13 @@ PpeResult PressurePoissonSolver::solve(const SparseMatrix& a, const Eigen::Vecto
       }
       break;
     }
-    case PpeSolverType::BiCgStab: iterative(impl_->bicgstab); break;
+    case PpeSolverType::BiCgStab:
+      iterative(impl_->bicgstab);
+      break;
   }
   const double norm_b = b.norm();
-  result.residual = ok && x.allFinite() ? (a * x - b).norm() / (norm_b > 0 ? norm_b : 1.0) : INFINITY;
+  result.residual =
+      ok && x.allFinite() ? (a * x - b).norm() / (norm_b > 0 ? norm_b : 1.0) : INFINITY;
   // Direct solvers are exact to round-off; iterative ones must reach their tolerance (with a
   // little slack for Eigen's preconditioned residual measure).
   const double limit = (type_ == PpeSolverType::Cholmod || type_ == PpeSolverType::Umfpack)
@@ -98,9 +112,9 @@ PpeResult PressurePoissonSolver::solve(const SparseMatrix& a, const Eigen::Vecto
                            : 10.0 * tolerance_;
   if (!ok || !(result.residual <= limit)) {
     std::ostringstream text;
-    text << "pressure Poisson solve with '" << ppe_solver_name(type_) << "' failed: relative residual "
-         << result.residual << " after " << result.iterations << " iterations (tolerance "
-         << tolerance_ << ", " << a.rows() << " unknowns)"
+    text << "pressure Poisson solve with '" << ppe_solver_name(type_)
+         << "' failed: relative residual " << result.residual << " after " << result.iterations
+         << " iterations (tolerance " << tolerance_ << ", " << a.rows() << " unknowns)"
          << (ok ? "" : "; the factorization or preconditioner could not be computed");
     throw PpeError(text.str());
   }

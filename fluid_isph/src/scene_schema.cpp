@@ -9,68 +9,104 @@ scene::Key fluid_section_schema() {
   std::vector<Key> keys = scene::partner_keys("fluid");
   keys.push_back(Key::number("density").unit("kg/m^3").above(0).fallback("1000").meaning(
       "fluid density rho_f"));
-  keys.push_back(Key::number("kinematic_viscosity").unit("m^2/s").at_least(0).fallback("1e-6").meaning(
-      "molecular kinematic viscosity nu_w"));
-  keys.push_back(Key::number("particle_spacing").unit("m").at_least(0).fallback("0").meaning(
-      "initial particle spacing dx (required by isph when `regions` is not empty)"));
-  keys.push_back(Key::section_list(
-                     "regions",
-                     {
-                         Key::vector("min").unit("m").required().meaning("lower corner"),
-                         Key::vector("max").unit("m").required().meaning("upper corner"),
-                     })
-                     .fallback("[]")
-                     .meaning("boxes filled with fluid particles on a lattice of spacing dx"));
+  keys.push_back(Key::number("kinematic_viscosity")
+                     .unit("m^2/s")
+                     .at_least(0)
+                     .fallback("1e-6")
+                     .meaning("molecular kinematic viscosity nu_w"));
+  keys.push_back(
+      Key::number("particle_spacing")
+          .unit("m")
+          .at_least(0)
+          .fallback("0")
+          .meaning("initial particle spacing dx (required by isph when `regions` is not empty)"));
+  keys.push_back(
+      Key::section_list("regions",
+                        {
+                            Key::vector("min").unit("m").required().meaning("lower corner"),
+                            Key::vector("max").unit("m").required().meaning("upper corner"),
+                        })
+          .fallback("[]")
+          .meaning("boxes filled with fluid particles on a lattice of spacing dx"));
   keys.push_back(Key::choice("kernel", {"wendland_c2", "cubic_spline", "quintic_spline"})
                      .fallback("wendland_c2")
                      .meaning("smoothing kernel W"));
-  keys.push_back(Key::number("smoothing_ratio").above(0.5).at_most(3).fallback("1.3").meaning(
-      "smoothing length h / dx"));
-  keys.push_back(Key::number("relaxation").at_least(0).at_most(1).fallback("0.2").meaning(
-      "alpha of the density-relaxation source term (Eq. 20). The default comes from the "
-      "hydrostatic and dam-break scans of docs/validation.md (the paper's 0.01 lets the "
-      "interior compress by 1.7 %)"));
-  keys.push_back(Key::number("free_surface_threshold").above(0).at_most(1).fallback("0.97").meaning(
-      "a particle whose density falls below this fraction of its reference is on the free "
-      "surface (p = 0)"));
+  keys.push_back(Key::number("smoothing_ratio")
+                     .above(0.5)
+                     .at_most(3)
+                     .fallback("1.3")
+                     .meaning("smoothing length h / dx"));
+  keys.push_back(
+      Key::number("relaxation")
+          .at_least(0)
+          .at_most(1)
+          .fallback("0.2")
+          .meaning(
+              "alpha of the density-relaxation source term (Eq. 20). The default comes from the "
+              "hydrostatic and dam-break scans of docs/validation.md (the paper's 0.01 lets the "
+              "interior compress by 1.7 %)"));
+  keys.push_back(
+      Key::number("free_surface_threshold")
+          .above(0)
+          .at_most(1)
+          .fallback("0.97")
+          .meaning(
+              "a particle whose density falls below this fraction of its reference is on the free "
+              "surface (p = 0)"));
   keys.push_back(Key::number("cfl").above(0).at_most(1).fallback("0.25").meaning(
       "CFL number of the stable step dt <= cfl h / v_max"));
-  keys.push_back(Key::number("shifting").at_least(0).at_most(2).fallback("0").meaning(
-      "Fickian particle shifting coefficient A (Lind et al. 2012; about 0.5); 0: off"));
+  keys.push_back(
+      Key::number("shifting")
+          .at_least(0)
+          .at_most(2)
+          .fallback("0")
+          .meaning(
+              "Fickian particle shifting coefficient A (Lind et al. 2012; about 0.5); 0: off"));
   keys.push_back(Key::choice("pressure_gradient", {"symmetric", "corrected"})
                      .fallback("symmetric")
                      .meaning("symmetric: Eq. 14; corrected: kernel-renormalized pressure "
                               "differences, exact for linear fields at the free surface"));
-  keys.push_back(Key::boolean("viscosity").fallback("true").meaning(
-      "compute the viscous term (Eq. 15) with kinematic_viscosity"));
-  keys.push_back(Key::number("smagorinsky").at_least(0).fallback("0").meaning(
-      "sub-particle-scale turbulence: Smagorinsky constant C_s (about 0.12); 0: off"));
-  keys.push_back(Key::integer("boundary_layers").at_least(1).fallback("3").meaning(
-      "layers of boundary particles at walls and the gate"));
-  keys.push_back(Key::section(
-                     "ppe",
-                     {
-                         Key::choice("solver", {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab"})
-                             .fallback("cg_ic")
-                             .meaning("pressure Poisson solver: SuiteSparse direct (cholmod, "
-                                      "umfpack) or Eigen iterative"),
-                         Key::number("tolerance").above(0).fallback("1e-8").meaning(
-                             "relative residual of iterative solvers"),
-                         Key::integer("max_iterations").at_least(1).fallback("2000").meaning(
-                             "iteration limit of iterative solvers; reaching it stops the run"),
-                     })
-                     .meaning("The pressure Poisson equation (Eq. 20)."));
-  keys.push_back(Key::section_list(
-                     "porous_zones",
-                     {
-                         Key::vector("min").unit("m").required().meaning("lower corner"),
-                         Key::vector("max").unit("m").required().meaning("upper corner"),
-                         Key::number("porosity").above(0).at_most(1).required().meaning("eps"),
-                         Key::number("d50").unit("m").above(0).required().meaning(
-                             "mean grain diameter D50 (Eqs. 9-10)"),
-                     })
-                     .fallback("[]")
-                     .meaning("fixed porous media (Akbari's unified equation); none: clear fluid"));
+  keys.push_back(Key::boolean("viscosity")
+                     .fallback("true")
+                     .meaning("compute the viscous term (Eq. 15) with kinematic_viscosity"));
+  keys.push_back(
+      Key::number("smagorinsky")
+          .at_least(0)
+          .fallback("0")
+          .meaning("sub-particle-scale turbulence: Smagorinsky constant C_s (about 0.12); 0: off"));
+  keys.push_back(Key::integer("boundary_layers")
+                     .at_least(1)
+                     .fallback("3")
+                     .meaning("layers of boundary particles at walls and the gate"));
+  keys.push_back(
+      Key::section(
+          "ppe",
+          {
+              Key::choice("solver", {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab"})
+                  .fallback("cg_ic")
+                  .meaning("pressure Poisson solver: SuiteSparse direct (cholmod, "
+                           "umfpack) or Eigen iterative"),
+              Key::number("tolerance")
+                  .above(0)
+                  .fallback("1e-8")
+                  .meaning("relative residual of iterative solvers"),
+              Key::integer("max_iterations")
+                  .at_least(1)
+                  .fallback("2000")
+                  .meaning("iteration limit of iterative solvers; reaching it stops the run"),
+          })
+          .meaning("The pressure Poisson equation (Eq. 20)."));
+  keys.push_back(
+      Key::section_list("porous_zones",
+                        {
+                            Key::vector("min").unit("m").required().meaning("lower corner"),
+                            Key::vector("max").unit("m").required().meaning("upper corner"),
+                            Key::number("porosity").above(0).at_most(1).required().meaning("eps"),
+                            Key::number("d50").unit("m").above(0).required().meaning(
+                                "mean grain diameter D50 (Eqs. 9-10)"),
+                        })
+          .fallback("[]")
+          .meaning("fixed porous media (Akbari's unified equation); none: clear fluid"));
   keys.push_back(Key::section("resistance",
                               {
                                   Key::number("alpha_c").above(0).fallback("200").meaning(

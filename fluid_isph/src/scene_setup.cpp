@@ -6,26 +6,12 @@
 namespace cosim::isph {
 namespace {
 
-template <int D>
-Vec<D> to_vec(const YAML::Node& node) {
-  const auto v = scene::as_vector(node);
-  Vec<D> out;
-  for (int a = 0; a < D; ++a) out(a) = v[a];
-  return out;
-}
-
-std::string where(const scene::Scene& scene, const YAML::Node& node, const std::string& key) {
-  std::ostringstream out;
-  out << scene.path() << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1 << ": key '"
-      << key << "': ";
-  return out.str();
-}
-
 // Lattice points (lo + (k + 1/2) dx) inside [lo, hi].
 template <int D>
 std::vector<Vec<D>> lattice(const Vec<D>& lo, const Vec<D>& hi, double dx) {
   Eigen::Array<long, D, 1> n;
-  for (int a = 0; a < D; ++a) n(a) = std::max(0L, static_cast<long>(std::floor((hi(a) - lo(a)) / dx + 1e-9)));
+  for (int a = 0; a < D; ++a)
+    n(a) = std::max(0L, static_cast<long>(std::floor((hi(a) - lo(a)) / dx + 1e-9)));
   std::vector<Vec<D>> points;
   const long total = n.prod();
   points.reserve(static_cast<std::size_t>(std::max(0L, total)));
@@ -48,10 +34,11 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
   const YAML::Node fluid = scene.root()["fluid"];
   const YAML::Node tank = scene.root()["geometry"]["tank"];
   if (!tank) {
-    throw IsphError(scene.path() + ": key 'geometry.tank': the fluid needs a tank (its walls hold the fluid)");
+    throw IsphError(scene.path() +
+                    ": key 'geometry.tank': the fluid needs a tank (its walls hold the fluid)");
   }
   IsphSettings<D> s;
-  s.gravity = to_vec<D>(scene.root()["gravity"]);
+  s.gravity = scene::as_vec<D>(scene.root()["gravity"]);
   s.density = fluid["density"].as<double>();
   s.viscosity = fluid["kinematic_viscosity"].as<double>();
   s.viscous = fluid["viscosity"].as<bool>() && s.viscosity > 0;
@@ -59,7 +46,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
   s.kernel = kernel_from_name(fluid["kernel"].as<std::string>());
   s.spacing = fluid["particle_spacing"].as<double>();
   if (!(s.spacing > 0)) {
-    throw IsphError(where(scene, fluid["particle_spacing"], "fluid.particle_spacing") +
+    throw IsphError(scene.location(fluid["particle_spacing"], "fluid.particle_spacing") +
                     "must be greater than 0 m for the isph solver");
   }
   s.smoothing_ratio = fluid["smoothing_ratio"].as<double>();
@@ -71,12 +58,13 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
   s.solver = ppe_solver_from_name(fluid["ppe"]["solver"].as<std::string>());
   s.solver_tolerance = fluid["ppe"]["tolerance"].as<double>();
   s.solver_max_iterations = fluid["ppe"]["max_iterations"].as<int>();
-  s.resistance = {fluid["resistance"]["alpha_c"].as<double>(), fluid["resistance"]["beta_c"].as<double>()};
+  s.resistance = {fluid["resistance"]["alpha_c"].as<double>(),
+                  fluid["resistance"]["beta_c"].as<double>()};
   for (const auto& z : fluid["porous_zones"]) {
-    s.porous_zones.push_back({to_vec<D>(z["min"]), to_vec<D>(z["max"]), z["porosity"].as<double>(),
-                              z["d50"].as<double>()});
+    s.porous_zones.push_back({scene::as_vec<D>(z["min"]), scene::as_vec<D>(z["max"]),
+                              z["porosity"].as<double>(), z["d50"].as<double>()});
   }
-  const Vec<D> lo = to_vec<D>(tank["min"]), hi = to_vec<D>(tank["max"]);
+  const Vec<D> lo = scene::as_vec<D>(tank["min"]), hi = scene::as_vec<D>(tank["max"]);
   const double dx = s.spacing;
   const int layers = fluid["boundary_layers"].as<int>();
   s.tank_lo = lo;
@@ -110,7 +98,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
   std::optional<std::pair<Vec<D>, Vec<D>>> gate;
   std::vector<MovingWall<D>> walls;
   if (const YAML::Node g = scene.root()["geometry"]["gate"]) {
-    Vec<D> glo = to_vec<D>(g["min"]), ghi = to_vec<D>(g["max"]);
+    Vec<D> glo = scene::as_vec<D>(g["min"]), ghi = scene::as_vec<D>(g["max"]);
     for (int a = 0; a < D; ++a) {
       const double need = layers * dx;
       if (ghi(a) - glo(a) < need) {
@@ -120,8 +108,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
       }
     }
     gate = std::make_pair(glo, ghi);
-    walls.push_back({to_vec<D>(g["min"]), to_vec<D>(g["max"]), to_vec<D>(g["velocity"]),
-                     g["start_time"].as<double>()});
+    walls.push_back({scene::as_vec<D>(g["min"]), scene::as_vec<D>(g["max"]),
+                     scene::as_vec<D>(g["velocity"]), g["start_time"].as<double>()});
   }
 
   FluidParticles<D> p;
@@ -129,25 +117,21 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
   for (std::size_t r = 0; r < fluid["regions"].size(); ++r) {
     const YAML::Node region = fluid["regions"][r];
     const std::string key = "fluid.regions[" + std::to_string(r) + "]";
-    const Vec<D> rlo = to_vec<D>(region["min"]), rhi = to_vec<D>(region["max"]);
+    const Vec<D> rlo = scene::as_vec<D>(region["min"]), rhi = scene::as_vec<D>(region["max"]);
     if ((rlo.array() < lo.array() - 1e-12).any() || (rhi.array() > hi.array() + 1e-12).any()) {
-      throw IsphError(where(scene, region, key) + "the fluid region reaches outside the tank");
+      throw IsphError(scene.location(region, key) + "the fluid region reaches outside the tank");
     }
     for (const auto& x : lattice<D>(rlo, rhi, dx)) {
       if (gate && (x.array() > gate->first.array() - 0.5 * dx).all() &&
           (x.array() < gate->second.array() + 0.5 * dx).all()) {
-        throw IsphError(where(scene, region, key) + "the fluid region overlaps the gate at " +
-                        [&] {
-                          std::ostringstream o;
-                          o << x.transpose();
-                          return o.str();
-                        }());
+        throw IsphError(scene.location(region, key) + "the fluid region overlaps the gate at " +
+                        to_string<D>(x));
       }
       p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell);  // Eq. 25: m constant
     }
   }
   if (p.size() == 0) {
-    throw IsphError(where(scene, fluid, "fluid.regions") + "no fluid particle: add a region");
+    throw IsphError(scene.location(fluid, "fluid.regions") + "no fluid particle: add a region");
   }
   p.fluid_count = p.size();
 

@@ -100,11 +100,13 @@ Manifest read_manifest(const std::string& path) {
     }
     m.step = need(root, "step").as<std::uint64_t>();
     m.time = std::strtod(need(root, "time").as<std::string>().c_str(), nullptr);
-    m.scene_path = (fs::path(folder) / need(root, "scene").as<std::string>()).lexically_normal().string();
+    m.scene_path =
+        (fs::path(folder) / need(root, "scene").as<std::string>()).lexically_normal().string();
     m.scene_checksum = need(root, "scene_checksum").as<std::string>();
     auto file_entry = [&](const YAML::Node& node) {
       CheckpointFile f;
-      f.path = (fs::path(folder) / need(node, "file").as<std::string>()).lexically_normal().string();
+      f.path =
+          (fs::path(folder) / need(node, "file").as<std::string>()).lexically_normal().string();
       f.checksum = need(node, "checksum").as<std::string>();
       if (node["code"]) f.code = node["code"].as<std::string>();
       return f;
@@ -124,12 +126,14 @@ Manifest read_manifest(const std::string& path) {
     const std::string actual = io::file_checksum(file);
     if (actual != sum) {
       throw CheckpointError(what + " '" + file + "' has checksum " + actual + " but manifest '" +
-                            path + "' recorded " + sum + ": the file is corrupt or from "
+                            path + "' recorded " + sum +
+                            ": the file is corrupt or from "
                             "another checkpoint");
     }
   };
   verify("the scene", m.scene_path, m.scene_checksum);
-  for (const auto& [role, f] : m.partners) verify("the " + role + " checkpoint", f.path, f.checksum);
+  for (const auto& [role, f] : m.partners)
+    verify("the " + role + " checkpoint", f.path, f.checksum);
   verify("the coupling data", m.coupling.path, m.coupling.checksum);
   return m;
 }

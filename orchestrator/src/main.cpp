@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   std::uint64_t stop_at_step = 0;
   bool reference = false;
   app.add_option("scene", options.scene_path, "scene file (YAML)");
-  app.add_option("--restart", restart, "resume from a checkpoint manifest (checkpoints/latest.yaml)");
+  app.add_option("--restart", restart,
+                 "resume from a checkpoint manifest (checkpoints/latest.yaml)");
   app.add_option("--stop-at-step", stop_at_step,
                  "stop once this many steps are complete, after writing a checkpoint");
   auto* output = app.add_option("--output", "run folder (overrides output.directory)");

@@ -59,8 +59,8 @@ void PartnerLink::handshake(const std::string& session_token) {
   }
   if (h.role() != role_) {
     refuse(v1::Error::CODE_UNEXPECTED, "it announced role '" + protocol::role_name(h.role()) +
-                                           "' but was started as '" +
-                                           protocol::role_name(role_) + "'");
+                                           "' but was started as '" + protocol::role_name(role_) +
+                                           "'");
   }
   v1::Envelope welcome;
   welcome.mutable_welcome()->set_protocol_version(protocol::kProtocolVersion);
@@ -130,8 +130,9 @@ void PartnerLink::shutdown(const std::string& reason) {
 void PartnerLink::abort(const std::string& reason) {
   if (!process_.has_exited()) {
     try {
-      channel_.send(protocol::make_error(v1::Error::CODE_UNEXPECTED, "run stopped: " + reason, step_),
-                    std::chrono::milliseconds(200));
+      channel_.send(
+          protocol::make_error(v1::Error::CODE_UNEXPECTED, "run stopped: " + reason, step_),
+          std::chrono::milliseconds(200));
     } catch (const std::exception&) {
       // Nobody listens any more; stop() below ends it regardless.
     }

@@ -34,15 +34,15 @@ std::string resolve_executable(const std::string& name, const std::string& base_
     std::size_t start = 0;
     while (start <= dirs.size()) {
       const std::size_t end = dirs.find(':', start);
-      const std::string dir = dirs.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      const std::string dir =
+          dirs.substr(start, end == std::string::npos ? std::string::npos : end - start);
       if (!dir.empty() && executable(fs::path(dir) / name)) return (fs::path(dir) / name).string();
       if (end == std::string::npos) break;
       start = end + 1;
     }
   }
   throw std::runtime_error("executable '" + name + "' was found neither beside cosim (" +
-                           (ec ? std::string("?") : self.parent_path().string()) +
-                           ") nor on PATH");
+                           (ec ? std::string("?") : self.parent_path().string()) + ") nor on PATH");
 }
 
 PartnerProcess PartnerProcess::start(const std::string& program,
@@ -64,7 +64,8 @@ PartnerProcess PartnerProcess::start(const std::string& program,
     setpgid(0, 0);
     for (const auto& [key, value] : environment) setenv(key.c_str(), value.c_str(), 1);
     execv(program.c_str(), argv.data());
-    const std::string message = "cosim: cannot execute '" + program + "': " + std::strerror(errno) + "\n";
+    const std::string message =
+        "cosim: cannot execute '" + program + "': " + std::strerror(errno) + "\n";
     [[maybe_unused]] auto written = write(STDERR_FILENO, message.data(), message.size());
     _exit(127);
   }

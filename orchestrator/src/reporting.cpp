@@ -57,8 +57,10 @@ void MetricsCsv::row(std::uint64_t step, double time, double dt, std::uint32_t s
                      const google::protobuf::RepeatedPtrField<cosim::v1::Stat>* fluid,
                      const google::protobuf::RepeatedPtrField<cosim::v1::Stat>* solid) {
   if (!header_written_) {
-    if (fluid) for (const auto& s : *fluid) fluid_columns_.push_back(s.name());
-    if (solid) for (const auto& s : *solid) solid_columns_.push_back(s.name());
+    if (fluid)
+      for (const auto& s : *fluid) fluid_columns_.push_back(s.name());
+    if (solid)
+      for (const auto& s : *solid) solid_columns_.push_back(s.name());
     out_ << "step,time,dt,subcycles,wall_step,wall_fluid,wall_solid,wall_exchange";
     for (const auto& c : fluid_columns_) out_ << ",fluid." << c;
     for (const auto& c : solid_columns_) out_ << ",solid." << c;

@@ -39,7 +39,9 @@ namespace {
 
 // Set from the signal handler: the loop finishes the step, checkpoints and stops.
 std::atomic<int> pending_signal{0};
-extern "C" void on_stop_signal(int signal_number) { pending_signal = signal_number; }
+extern "C" void on_stop_signal(int signal_number) {
+  pending_signal = signal_number;
+}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -67,7 +69,8 @@ class PrivateFolder {
   PrivateFolder() {
     const char* base = std::getenv("XDG_RUNTIME_DIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/cosim-XXXXXX";
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a private folder " + pattern);
+    if (!mkdtemp(pattern.data()))
+      throw std::runtime_error("cannot create a private folder " + pattern);
     path_ = pattern;
     chmod(path_.c_str(), S_IRWXU);
   }
@@ -114,8 +117,8 @@ class Coupler {
     adaptive_ = root["time"]["adaptive"].as<bool>();
     const auto& coupling = root["coupling"];
     parallel_ = coupling["scheme"].as<std::string>() == "parallel";
-    timeout_ = std::chrono::milliseconds(
-        static_cast<long>(coupling["timeout"].as<double>() * 1000.0));
+    timeout_ =
+        std::chrono::milliseconds(static_cast<long>(coupling["timeout"].as<double>() * 1000.0));
     fixed_subcycles_ = coupling["subcycles"].as<std::uint32_t>();
     max_message_bytes_ = coupling["max_message_bytes"].as<std::size_t>();
     frame_interval_ = root["output"]["frame_interval"].as<double>();
@@ -129,8 +132,10 @@ class Coupler {
 
   void start_partners() {
     for (const char* role : {"solid", "fluid"}) {
-      if (scene_.has(role)) start_partner(role);
-      else spdlog::info("no '{}' section in the scene: no {} process is started", role, role);
+      if (scene_.has(role))
+        start_partner(role);
+      else
+        spdlog::info("no '{}' section in the scene: no {} process is started", role, role);
     }
     for (auto* link : links()) link->handshake(token_);
     for (auto* link : links()) {
@@ -169,12 +174,14 @@ class Coupler {
   void restore(const Manifest& manifest) {
     for (const char* role : {"fluid", "solid"}) {
       if (scene_.has(role) != (manifest.partners.count(role) > 0)) {
-        throw CheckpointError(std::string("the checkpoint ") + (scene_.has(role) ? "lacks" : "has") +
-                              " a " + role + " file but the scene " +
-                              (scene_.has(role) ? "has" : "has no") + " '" + role + "' section");
+        throw CheckpointError(std::string("the checkpoint ") +
+                              (scene_.has(role) ? "lacks" : "has") + " a " + role +
+                              " file but the scene " + (scene_.has(role) ? "has" : "has no") +
+                              " '" + role + "' section");
       }
     }
-    const CouplingData data = read_coupling_data(manifest.coupling.path, manifest.coupling.checksum);
+    const CouplingData data =
+        read_coupling_data(manifest.coupling.path, manifest.coupling.checksum);
     for (auto* link : links()) {
       const auto& file = manifest.partners.at(protocol::role_name(link->role()));
       v1::Envelope request;
@@ -184,10 +191,10 @@ class Coupler {
       r->set_step(manifest.step);
       r->set_time(manifest.time);
       const auto reply = link->request(std::move(request), v1::Envelope::kRestoreReply, "Restore");
-      if (link->role() == v1::ROLE_SOLID &&
-          !google::protobuf::util::MessageDifferencer::Equals(reply.restore_reply().solids(), data.solids)) {
-        throw CheckpointError("the solid state restored by " + link->describe() +
-                              " from '" + file.path + "' differs from the coupling data in '" +
+      if (link->role() == v1::ROLE_SOLID && !google::protobuf::util::MessageDifferencer::Equals(
+                                                reply.restore_reply().solids(), data.solids)) {
+        throw CheckpointError("the solid state restored by " + link->describe() + " from '" +
+                              file.path + "' differs from the coupling data in '" +
                               manifest.coupling.path + "'");
       }
     }
@@ -254,7 +261,8 @@ class Coupler {
   void start_partner(const std::string& role) {
     const auto& section = scene_.root()[role];
     const std::string scene_dir = fs::absolute(scene_.path()).parent_path().string();
-    const std::string program = resolve_executable(section["executable"].as<std::string>(), scene_dir);
+    const std::string program =
+        resolve_executable(section["executable"].as<std::string>(), scene_dir);
     std::vector<std::string> arguments;
     for (const auto& a : section["arguments"]) arguments.push_back(a.as<std::string>());
 
@@ -277,7 +285,8 @@ class Coupler {
         const std::string keyfile = private_.path() + "/" + role + ".keys";
         {
           std::ofstream keys(keyfile);
-          keys << server->server.public_key << '\n' << client.public_key << '\n'
+          keys << server->server.public_key << '\n'
+               << client.public_key << '\n'
                << client.secret_key << '\n';
         }
         chmod(keyfile.c_str(), S_IRUSR | S_IWUSR);
@@ -299,7 +308,8 @@ class Coupler {
       env["OMP_NUM_THREADS"] = std::to_string(threads);
     }
     PartnerProcess process = PartnerProcess::start(program, arguments, env);
-    spdlog::info("started {} partner {} (pid {}) on {}", role, program, process.pid(), connect_address);
+    spdlog::info("started {} partner {} (pid {}) on {}", role, program, process.pid(),
+                 connect_address);
     auto& slot = role == "fluid" ? fluid_ : solid_;
     slot.emplace(role == "fluid" ? v1::ROLE_FLUID : v1::ROLE_SOLID, program, std::move(channel),
                  std::move(process), timeout_);
@@ -335,14 +345,16 @@ class Coupler {
       if (!adaptive_) {
         throw std::runtime_error(fmt::format(
             "the fluid partner needs a step of at most {:.6g} s for stability but time.dt is "
-            "{:.6g} s and time.adaptive is false", fluid_dt_, dt_max_));
+            "{:.6g} s and time.adaptive is false",
+            fluid_dt_, dt_max_));
       }
       dt = fluid_dt_;
     }
     if (dt < dt_min_) {
       throw std::runtime_error(fmt::format(
           "the fluid partner needs a step of {:.6g} s, below time.dt_min = {:.6g} s: the run is "
-          "stopped rather than continued on a collapsing step", dt, dt_min_));
+          "stopped rather than continued on a collapsing step",
+          dt, dt_min_));
     }
     // Never end on a sliver of a step: a solver whose source terms scale with 1/dt^2 (the
     // density relaxation of ISPH) would see a pressure spike. Two steps of at least dt/2 instead.
@@ -390,7 +402,8 @@ class Coupler {
     };
     auto solid_answer = [&] {
       solid_reply = solid_->await(v1::Envelope::kAdvanceReply, "Advance").advance_reply();
-      protocol::validate_solid_state(solid_reply->solids(), static_cast<unsigned>(scene_.dimension()));
+      protocol::validate_solid_state(solid_reply->solids(),
+                                     static_cast<unsigned>(scene_.dimension()));
     };
     try {
       if (parallel_) {
@@ -425,8 +438,8 @@ class Coupler {
       if (!fluid_) forces_ = zero_forces(solids_);
     }
     timings.step = seconds_since(step_start);
-    const double computing = parallel_ ? std::max(timings.fluid, timings.solid)
-                                       : timings.fluid + timings.solid;
+    const double computing =
+        parallel_ ? std::max(timings.fluid, timings.solid) : timings.fluid + timings.solid;
     timings.exchange = std::max(0.0, timings.step - computing);
     metrics.row(step_, time_ + dt, dt, subcycles, timings,
                 fluid_reply ? &fluid_reply->stats() : nullptr,
@@ -460,8 +473,10 @@ class Coupler {
       link->send(std::move(request));
     }
     for (auto* link : links()) {
-      const auto reply = link->await(v1::Envelope::kCheckpointReply, "Checkpoint").checkpoint_reply();
-      const std::string actual = fs::exists(reply.path()) ? io::file_checksum(reply.path()) : "missing";
+      const auto reply =
+          link->await(v1::Envelope::kCheckpointReply, "Checkpoint").checkpoint_reply();
+      const std::string actual =
+          fs::exists(reply.path()) ? io::file_checksum(reply.path()) : "missing";
       if (actual != reply.checksum()) {
         throw PartnerFault(link->describe() + " reported checkpoint '" + reply.path() +
                            "' with checksum " + reply.checksum() + " but the file has " + actual);
@@ -596,7 +611,8 @@ int run_unguarded(const RunOptions& options) {
   if (manifest) {
     run_dir = fs::path(scene_path).parent_path().string();
   } else {
-    run_dir = options.output_directory.value_or(scene->root()["output"]["directory"].as<std::string>());
+    run_dir =
+        options.output_directory.value_or(scene->root()["output"]["directory"].as<std::string>());
     if (run_dir.empty()) run_dir = "runs/" + fs::path(scene_path).stem().string();
     fs::create_directories(run_dir);
     // The run keeps its own copy: a restart must see the scene the run started with.
@@ -630,8 +646,9 @@ int run_unguarded(const RunOptions& options) {
   } catch (const PartnerFault& e) {
     spdlog::error("{}", e.what());
     if (coupler) coupler->abort_partners(e.what());
-    spdlog::error("the run stopped; the last complete checkpoint is named in {}/checkpoints/latest.yaml",
-                  run_dir);
+    spdlog::error(
+        "the run stopped; the last complete checkpoint is named in {}/checkpoints/latest.yaml",
+        run_dir);
     return kRunPartnerFault;
   } catch (const CheckpointError& e) {
     spdlog::error("restart refused: {}", e.what());

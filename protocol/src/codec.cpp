@@ -16,9 +16,9 @@ std::string encode(v1::Envelope envelope) {
 
 v1::Envelope decode(const void* data, std::size_t size, std::size_t max_bytes) {
   if (size > max_bytes) {
-    throw ProtocolError(v1::Error::CODE_BAD_MESSAGE,
-                        "message of " + std::to_string(size) + " bytes exceeds the limit of " +
-                            std::to_string(max_bytes) + " bytes");
+    throw ProtocolError(v1::Error::CODE_BAD_MESSAGE, "message of " + std::to_string(size) +
+                                                         " bytes exceeds the limit of " +
+                                                         std::to_string(max_bytes) + " bytes");
   }
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     throw ProtocolError(v1::Error::CODE_BAD_MESSAGE, "message larger than 2 GiB");
@@ -49,10 +49,14 @@ std::string body_name(const v1::Envelope& envelope) {
 
 std::string role_name(v1::Role role) {
   switch (role) {
-    case v1::ROLE_FLUID: return "fluid";
-    case v1::ROLE_SOLID: return "solid";
-    case v1::ROLE_ORCHESTRATOR: return "orchestrator";
-    default: return "unspecified";
+    case v1::ROLE_FLUID:
+      return "fluid";
+    case v1::ROLE_SOLID:
+      return "solid";
+    case v1::ROLE_ORCHESTRATOR:
+      return "orchestrator";
+    default:
+      return "unspecified";
   }
 }
 

@@ -70,8 +70,8 @@ int serve_partner(const PartnerIdentity& identity, PartnerHandler& handler) {
       std::cerr << me << ": started for role '" << role_name(env.role) << "'\n";
       return kPartnerRefused;
     }
-    channel.emplace(
-        Channel::connect(env.endpoint, env.max_message_bytes, read_curve_keyfile(env.curve_keyfile)));
+    channel.emplace(Channel::connect(env.endpoint, env.max_message_bytes,
+                                     read_curve_keyfile(env.curve_keyfile)));
   } catch (const std::exception& e) {
     std::cerr << me << ": " << e.what() << '\n';
     return kPartnerRefused;
@@ -117,8 +117,8 @@ int serve_partner(const PartnerIdentity& identity, PartnerHandler& handler) {
       try {
         request = channel->receive(idle_limit, orchestrator_alive);
       } catch (const ProtocolError& e) {
-        channel->send(make_error(e.code(), std::string("partner could not read a request: ") +
-                                               e.what(), current_step));
+        channel->send(make_error(
+            e.code(), std::string("partner could not read a request: ") + e.what(), current_step));
         continue;
       }
       if (!request) {

@@ -50,8 +50,7 @@ class ZapAuthenticator {
       const std::string request_id = well_formed ? frames[1].to_string() : std::string();
       socket_.send(zmq::buffer(std::string("1.0")), zmq::send_flags::sndmore);
       socket_.send(zmq::buffer(request_id), zmq::send_flags::sndmore);
-      socket_.send(zmq::buffer(std::string(accepted ? "200" : "400")),
-                   zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string(accepted ? "200" : "400")), zmq::send_flags::sndmore);
       socket_.send(zmq::buffer(std::string(accepted ? "OK" : "client key not allowed")),
                    zmq::send_flags::sndmore);
       socket_.send(zmq::buffer(std::string("cosim-partner")), zmq::send_flags::sndmore);
@@ -148,7 +147,9 @@ Channel Channel::connect(const std::string& endpoint, std::size_t max_message_by
   return Channel(std::move(impl));
 }
 
-const std::string& Channel::endpoint() const { return impl_->endpoint; }
+const std::string& Channel::endpoint() const {
+  return impl_->endpoint;
+}
 
 void Channel::send(v1::Envelope envelope, std::chrono::milliseconds timeout) {
   envelope.set_sequence(++impl_->sequence);

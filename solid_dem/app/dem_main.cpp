@@ -9,7 +9,7 @@
 #include "cosim/common/scene_sections.hpp"
 #include "cosim/dem/scene_schema.hpp"
 #include "cosim/dem/scene_setup.hpp"
-#include "cosim/protocol/partner.hpp"
+#include "cosim/protocol/session_partner.hpp"
 
 namespace cosim::dem {
 namespace {
@@ -17,21 +17,13 @@ namespace {
 namespace v1 = ::cosim::v1;
 using protocol::PartnerFailure;
 
-class Session {
- public:
-  virtual ~Session() = default;
-  virtual v1::InitReply init(const std::string& output_dir) = 0;
-  virtual v1::AdvanceReply advance(const v1::AdvanceRequest& request) = 0;
-  virtual std::string checkpoint(const std::string& path) = 0;
-  virtual v1::RestoreReply restore(const v1::RestoreRequest& request) = 0;
-};
-
 template <int D>
-class SessionD : public Session {
+class SessionD : public protocol::PartnerSession {
  public:
   explicit SessionD(const scene::Scene& scene) : solver_(build_solver<D>(scene)) {}
 
-  v1::InitReply init(const std::string& output_dir) override {
+  v1::InitReply init(const v1::InitRequest& request) override {
+    const std::string& output_dir = request.output_dir();
     frames_.emplace(output_dir, "solid", D);
     write_frame(0);
     v1::InitReply reply;
@@ -48,15 +40,16 @@ class SessionD : public Session {
     const auto& f = request.forces();
     if (static_cast<std::size_t>(f.ids_size()) != p.size()) {
       throw PartnerFailure(v1::Error::CODE_BAD_MESSAGE,
-                           "forces for " + std::to_string(f.ids_size()) + " particles, the DEM has " +
-                               std::to_string(p.size()));
+                           "forces for " + std::to_string(f.ids_size()) +
+                               " particles, the DEM has " + std::to_string(p.size()));
     }
     for (std::size_t i = 0; i < p.size(); ++i) {
       const int k = static_cast<int>(i);
       if (f.ids(k) != p.id[i]) {
         throw PartnerFailure(v1::Error::CODE_BAD_MESSAGE,
                              "forces[" + std::to_string(i) + "] are for particle id " +
-                                 std::to_string(f.ids(k)) + ", expected id " + std::to_string(p.id[i]));
+                                 std::to_string(f.ids(k)) + ", expected id " +
+                                 std::to_string(p.id[i]));
       }
       p.external_force[i](0) = f.fx(k);
       p.external_force[i](1) = f.fy(k);
@@ -77,11 +70,7 @@ class SessionD : public Session {
     const PhaseSeconds& after = solver_.phase_seconds();
     const ContactSummary contacts = solver_.contact_summary();
     const EnergySummary energy = solver_.energy();
-    auto stat = [&](const char* name, double value) {
-      auto* s = reply.add_stats();
-      s->set_name(name);
-      s->set_value(value);
-    };
+    auto stat = [&](const char* name, double value) { protocol::add_stat(reply, name, value); };
     stat("substeps", request.subcycles());
     stat("contacts", static_cast<double>(contacts.particle_contacts));
     stat("wall_contacts", static_cast<double>(contacts.wall_contacts));
@@ -183,43 +172,21 @@ class SessionD : public Session {
   std::optional<io::FrameWriter> frames_;
 };
 
-class DemPartner : public protocol::PartnerHandler {
- public:
-  v1::InitReply init(const v1::InitRequest& request) override {
-    if (request.threads() > 0) omp_set_num_threads(static_cast<int>(request.threads()));
-    try {
-      const auto scene = scene::Scene::parse(
-          request.scene_yaml(), request.scene_path(),
-          scene::scene_schema(scene::unchecked_section("fluid"), solid_section_schema()));
-      if (scene.dimension() == 2) session_ = std::make_unique<SessionD<2>>(scene);
-      else session_ = std::make_unique<SessionD<3>>(scene);
-    } catch (const scene::SceneError& e) {
-      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
-    } catch (const DemError& e) {
-      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
-    }
-    return session_->init(request.output_dir());
+// Builds the solver for the dimension the scene asks for.
+std::unique_ptr<protocol::PartnerSession> make_session(const v1::InitRequest& request) {
+  if (request.threads() > 0) omp_set_num_threads(static_cast<int>(request.threads()));
+  try {
+    const auto scene = scene::Scene::parse(
+        request.scene_yaml(), request.scene_path(),
+        scene::scene_schema(scene::unchecked_section("fluid"), solid_section_schema()));
+    if (scene.dimension() == 2) return std::make_unique<SessionD<2>>(scene);
+    return std::make_unique<SessionD<3>>(scene);
+  } catch (const scene::SceneError& e) {
+    throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
+  } catch (const DemError& e) {
+    throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
   }
-  v1::AdvanceReply advance(const v1::AdvanceRequest& request) override {
-    return ready().advance(request);
-  }
-  v1::CheckpointReply checkpoint(const v1::CheckpointRequest& request) override {
-    v1::CheckpointReply reply;
-    reply.set_path(request.path());
-    reply.set_checksum(ready().checkpoint(request.path()));
-    return reply;
-  }
-  v1::RestoreReply restore(const v1::RestoreRequest& request) override {
-    return ready().restore(request);
-  }
-
- private:
-  Session& ready() {
-    if (!session_) throw PartnerFailure(v1::Error::CODE_UNEXPECTED, "request before Init");
-    return *session_;
-  }
-  std::unique_ptr<Session> session_;
-};
+}
 
 }  // namespace
 }  // namespace cosim::dem
@@ -230,6 +197,6 @@ int main() {
   identity.code_name = "dem";
   identity.code_version = "0.1.0";
   identity.capabilities = {"subcycling", "moving-walls", "checkpoint"};
-  cosim::dem::DemPartner partner;
+  cosim::protocol::SessionPartner partner(cosim::dem::make_session);
   return cosim::protocol::serve_partner(identity, partner);
 }

@@ -12,7 +12,9 @@ namespace cosim::dem {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Volume of the part of a sphere of radius r below a level that lies `depth` above the sphere's
 // lowest point (a spherical cap), m^3.
@@ -41,10 +43,11 @@ struct ContactResult {
 };
 
 template <int D>
-ContactResult<D> contact_force(const ContactLaw& law, bool rotation, const Vec<D>& n,
-                               double overlap, double reduced_mass, const Vec<D>& v_rel,
-                               double arm, const Spin<D>& w_rel, double rolling_radius,
-                               HistoryEntry<D>* spring, double h, double verlet_step) {
+ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared& damping,
+                               bool rotation, const Vec<D>& n, double overlap, double reduced_mass,
+                               const Vec<D>& v_rel, double arm, const Spin<D>& w_rel,
+                               double rolling_radius, HistoryEntry<D>* spring, double h,
+                               double verlet_step) {
   const double v_n = v_rel.dot(n);
   double f_n = 0.0;
   if (verlet_step > 0.0) {
@@ -66,12 +69,13 @@ ContactResult<D> contact_force(const ContactLaw& law, bool rotation, const Vec<D
     }
     if (b <= a) return {Vec<D>::Zero(), Spin<D>::Zero()};
     const double spring = law.normal_stiffness * (overlap * (b - a) + rate * 0.5 * (b * b - a * a));
-    const double dashpot = law.normal_damping(reduced_mass) * rate * (b - a);
+    const double root_mass = std::sqrt(reduced_mass);
+    const double dashpot = damping.normal_factor * root_mass * rate * (b - a);
     f_n = (spring + dashpot) / verlet_step;
   } else {
     if (overlap <= 0.0) return {Vec<D>::Zero(), Spin<D>::Zero()};
     // Eq. 30 with the signed normal velocity (the paper's |v_n| would push on approach too).
-    f_n = law.normal_stiffness * overlap - law.normal_damping(reduced_mass) * v_n;
+    f_n = law.normal_stiffness * overlap - damping.normal_factor * std::sqrt(reduced_mass) * v_n;
   }
   ContactResult<D> r{f_n * n, Spin<D>::Zero()};
   if (spring != nullptr) {
@@ -84,7 +88,7 @@ ContactResult<D> contact_force(const ContactLaw& law, bool rotation, const Vec<D
     if (projected > 0.0) xi *= length / projected;
     xi += v_t * h;
     // Eq. 31 corrected: tangential stiffness and displacement, capped by Coulomb.
-    const double eta_t = law.tangential_damping(reduced_mass);
+    const double eta_t = damping.tangential_factor * std::sqrt(reduced_mass);
     Vec<D> f_t = -law.tangential_stiffness * xi - eta_t * v_t;
     const double limit = law.friction * std::abs(f_n);
     const double magnitude = f_t.norm();
@@ -97,7 +101,8 @@ ContactResult<D> contact_force(const ContactLaw& law, bool rotation, const Vec<D
   }
   if (rotation && law.rolling_friction > 0.0) {
     const double spin = w_rel.norm();
-    if (spin > 0.0) r.torque -= (law.rolling_friction * rolling_radius * std::abs(f_n) / spin) * w_rel;
+    if (spin > 0.0)
+      r.torque -= (law.rolling_friction * rolling_radius * std::abs(f_n) / spin) * w_rel;
   }
   return r;
 }
@@ -183,6 +188,7 @@ void DemSolver<D>::compute_forces(double h) {
   const Vec<D> g = settings_.gravity;
   const double g_norm = g.norm();
   const ContactLaw law = contacts ? *settings_.contact : ContactLaw{};
+  const ContactLaw::Prepared damping = contacts ? law.prepared() : ContactLaw::Prepared{0.0, 0.0};
   const bool rotation = settings_.rotation;
   const double t = time_;
 
@@ -192,7 +198,8 @@ void DemSolver<D>::compute_forces(double h) {
     Spin<D> torque = Spin<D>::Zero();
     if (settings_.buoyancy && g_norm > 0.0) {
       const Vec<D> up = -g / g_norm;
-      const double depth = settings_.buoyancy->surface_height - (p_.position[i].dot(up) - p_.radius[i]);
+      const double depth =
+          settings_.buoyancy->surface_height - (p_.position[i].dot(up) - p_.radius[i]);
       f -= settings_.buoyancy->fluid_density * immersed_volume(p_.radius[i], depth) * g;
     }
     auto& next = next_history_[i];
@@ -229,9 +236,10 @@ void DemSolver<D>::compute_forces(double h) {
           v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
           w_rel = spin[i] - spin[j];
         }
-        const auto r = contact_force<D>(law, rotation, nrm, overlap, reduced, v_rel, arm_i, w_rel,
-                                        ri * p_.radius[j] / reach,
-                                        overlap > 0.0 ? with_spring(p_.id[j]) : nullptr, h, verlet_h);
+        const auto r =
+            contact_force<D>(law, damping, rotation, nrm, overlap, reduced, v_rel, arm_i, w_rel,
+                             ri * p_.radius[j] / reach,
+                             overlap > 0.0 ? with_spring(p_.id[j]) : nullptr, h, verlet_h);
         f += r.force;
         torque += r.torque;
       });
@@ -244,10 +252,9 @@ void DemSolver<D>::compute_forces(double h) {
           v_rel -= spin_cross<D>(arm * spin[i], c.normal);
           w_rel = spin[i];
         }
-        const auto r = contact_force<D>(law, rotation, c.normal, c.overlap, p_.mass[i], v_rel, arm,
-                                        w_rel, ri,
-                                        c.overlap > 0.0 ? with_spring(kWallKey | wall_index) : nullptr,
-                                        h, verlet_h);
+        const auto r = contact_force<D>(
+            law, damping, rotation, c.normal, c.overlap, p_.mass[i], v_rel, arm, w_rel, ri,
+            c.overlap > 0.0 ? with_spring(kWallKey | wall_index) : nullptr, h, verlet_h);
         f += r.force;
         torque += r.torque;
       };
@@ -290,8 +297,8 @@ void DemSolver<D>::drift(double h) {
 template <int D>
 void DemSolver<D>::check_finite() const {
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    const char* quantity = !p_.position[i].allFinite()   ? "position"
-                           : !p_.velocity[i].allFinite() ? "velocity"
+    const char* quantity = !p_.position[i].allFinite()           ? "position"
+                           : !p_.velocity[i].allFinite()         ? "velocity"
                            : !p_.angular_velocity[i].allFinite() ? "angular velocity"
                                                                  : nullptr;
     if (quantity) {
@@ -311,9 +318,9 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
   const double limit = stable_dt();
   if (h > limit * (1.0 + 1e-9)) {
     std::ostringstream text;
-    text << "DEM step " << h << " s exceeds the stability limit " << limit
-         << " s (contact time " << contact_time() << " s / steps_per_contact "
-         << settings_.steps_per_contact << "); use at least " << std::ceil(dt / limit)
+    text << "DEM step " << h << " s exceeds the stability limit " << limit << " s (contact time "
+         << contact_time() << " s / steps_per_contact " << settings_.steps_per_contact
+         << "); use at least " << std::ceil(dt / limit)
          << " subcycles per coupling step (coupling.subcycles, or 0 for automatic)";
     throw DemError(text.str());
   }
@@ -361,7 +368,8 @@ ContactSummary DemSolver<D>::contact_summary() const {
       const double overlap = p_.radius[i] + p_.radius[j] - (p_.position[i] - p_.position[j]).norm();
       if (overlap > 0) {
         ++s.particle_contacts;
-        s.max_overlap_ratio = std::max(s.max_overlap_ratio, overlap / (2.0 * std::min(p_.radius[i], p_.radius[j])));
+        s.max_overlap_ratio =
+            std::max(s.max_overlap_ratio, overlap / (2.0 * std::min(p_.radius[i], p_.radius[j])));
       }
     });
     WallContact<D> c;
@@ -386,7 +394,8 @@ EnergySummary DemSolver<D>::energy() const {
   EnergySummary e;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     e.kinetic += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
-    if (settings_.rotation) e.rotational += 0.5 * p_.inertia[i] * p_.angular_velocity[i].squaredNorm();
+    if (settings_.rotation)
+      e.rotational += 0.5 * p_.inertia[i] * p_.angular_velocity[i].squaredNorm();
     e.potential -= p_.mass[i] * settings_.gravity.dot(p_.position[i]);
   }
   if (!settings_.contact) return e;
@@ -481,8 +490,9 @@ template <int D>
 void DemSolver<D>::read_state(const io::StateReader& file) {
   constexpr int S = D == 2 ? 1 : 3;
   if (file.integer("dimension") != D) {
-    throw DemError("checkpoint '" + file.path() + "' is " + std::to_string(file.integer("dimension")) +
-                   "D but the scene is " + std::to_string(D) + "D");
+    throw DemError("checkpoint '" + file.path() + "' is " +
+                   std::to_string(file.integer("dimension")) + "D but the scene is " +
+                   std::to_string(D) + "D");
   }
   const auto ids = file.u64s("ids");
   if (ids != p_.id) {
@@ -495,7 +505,8 @@ void DemSolver<D>::read_state(const io::StateReader& file) {
   forces_valid_ = file.integer("forces_valid") != 0;
   unflatten<D>(file.doubles("position"), p_.position, "position", file.path());
   unflatten<D>(file.doubles("velocity"), p_.velocity, "velocity", file.path());
-  unflatten<S>(file.doubles("angular_velocity"), p_.angular_velocity, "angular_velocity", file.path());
+  unflatten<S>(file.doubles("angular_velocity"), p_.angular_velocity, "angular_velocity",
+               file.path());
   unflatten<D>(file.doubles("force"), p_.force, "force", file.path());
   unflatten<S>(file.doubles("torque"), p_.torque, "torque", file.path());
   unflatten<D>(file.doubles("external_force"), p_.external_force, "external_force", file.path());
@@ -509,7 +520,8 @@ void DemSolver<D>::read_state(const io::StateReader& file) {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     history_[i].clear();
     for (std::uint64_t c = 0; c < counts[i]; ++c, ++k) {
-      if (k >= partners.size()) throw DemError("checkpoint '" + file.path() + "': history truncated");
+      if (k >= partners.size())
+        throw DemError("checkpoint '" + file.path() + "': history truncated");
       HistoryEntry<D> e{partners[k], Vec<D>::Zero()};
       for (int a = 0; a < D; ++a) e.xi(a) = springs[k * D + a];
       history_[i].push_back(e);

@@ -8,40 +8,16 @@
 namespace cosim::dem {
 namespace {
 
-template <int D>
-Vec<D> to_vec(const YAML::Node& node) {
-  const auto v = scene::as_vector(node);
-  Vec<D> out;
-  for (int a = 0; a < D; ++a) out(a) = v[a];
-  return out;
-}
-
-std::string where(const scene::Scene& scene, const YAML::Node& node, const std::string& key) {
-  std::ostringstream out;
-  out << scene.path() << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1 << ": key '"
-      << key << "': ";
-  return out.str();
-}
-
-template <int D>
-std::string format(const Vec<D>& v) {
-  std::ostringstream out;
-  out << '(';
-  for (int a = 0; a < D; ++a) out << (a ? ", " : "") << v(a);
-  out << ')';
-  return out.str();
-}
-
 // Random sequential addition: candidates uniformly in the region, kept when they overlap no
 // particle placed before. Gives a loose random packing (up to ~0.3-0.4 volume fraction).
 template <int D>
 void fill_random(const scene::Scene& scene, const YAML::Node& region, const std::string& key,
                  ParticleStore<D>& p, std::uint64_t& next_id) {
-  const Vec<D> lo = to_vec<D>(region["min"]), hi = to_vec<D>(region["max"]);
+  const Vec<D> lo = scene::as_vec<D>(region["min"]), hi = scene::as_vec<D>(region["max"]);
   const double d_min = region["diameter"].as<double>();
   const double d_max = std::max(d_min, region["diameter_max"].as<double>());
   const std::size_t count = region["count"].as<std::size_t>();
-  const Vec<D> v = to_vec<D>(region["velocity"]);
+  const Vec<D> v = scene::as_vec<D>(region["velocity"]);
   const double rho = region["density"].as<double>();
   std::mt19937_64 random(region["seed"].as<std::uint64_t>());
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -56,15 +32,17 @@ void fill_random(const scene::Scene& scene, const YAML::Node& region, const std:
   };
   auto cell_of = [&](const Vec<D>& x) {
     Eigen::Array<std::int64_t, D, 1> c;
-    for (int a = 0; a < D; ++a) c(a) = static_cast<std::int64_t>(std::floor((x(a) - lo(a)) / d_max));
+    for (int a = 0; a < D; ++a)
+      c(a) = static_cast<std::int64_t>(std::floor((x(a) - lo(a)) / d_max));
     return c;
   };
   std::size_t attempts = 0;
   while (p.size() - first < count) {
     if (++attempts > attempts_allowed) {
-      throw DemError(where(scene, region, key) + "placed only " + std::to_string(p.size() - first) +
-                     " of " + std::to_string(count) + " particles without overlap after " +
-                     std::to_string(attempts_allowed) + " attempts; enlarge the region or lower count");
+      throw DemError(scene.location(region, key) + "placed only " +
+                     std::to_string(p.size() - first) + " of " + std::to_string(count) +
+                     " particles without overlap after " + std::to_string(attempts_allowed) +
+                     " attempts; enlarge the region or lower count");
     }
     const double d = d_min + (d_max - d_min) * unit(random);
     const double r = 0.5 * d;
@@ -96,11 +74,11 @@ void fill_random(const scene::Scene& scene, const YAML::Node& region, const std:
 template <int D>
 void fill_lattice(const scene::Scene& scene, const YAML::Node& region, const std::string& key,
                   ParticleStore<D>& p, std::uint64_t& next_id) {
-  const Vec<D> lo = to_vec<D>(region["min"]), hi = to_vec<D>(region["max"]);
+  const Vec<D> lo = scene::as_vec<D>(region["min"]), hi = scene::as_vec<D>(region["max"]);
   const double d_min = region["diameter"].as<double>();
   const double d_max = std::max(d_min, region["diameter_max"].as<double>());
   const double pitch = region["spacing"].as<double>() * d_max;
-  const Vec<D> v = to_vec<D>(region["velocity"]);
+  const Vec<D> v = scene::as_vec<D>(region["velocity"]);
   const double rho = region["density"].as<double>();
   std::mt19937_64 random(region["seed"].as<std::uint64_t>());
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -110,7 +88,8 @@ void fill_lattice(const scene::Scene& scene, const YAML::Node& region, const std
     if (hi(a) - lo(a) < d_max) cells(a) = 0;
   }
   if ((cells <= 0).any()) {
-    throw DemError(where(scene, region, key) + "the region is smaller than one particle diameter");
+    throw DemError(scene.location(region, key) +
+                   "the region is smaller than one particle diameter");
   }
   const long total = cells.prod();
   for (long k = 0; k < total; ++k) {
@@ -159,10 +138,12 @@ void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, 
   }
   const std::string prefix = scene.path() + ": solid: ";
   if (!bad.empty()) {
-    std::sort(bad.begin(), bad.end(), [](const Pair& x, const Pair& y) { return x.ratio > y.ratio; });
+    std::sort(bad.begin(), bad.end(),
+              [](const Pair& x, const Pair& y) { return x.ratio > y.ratio; });
     std::ostringstream text;
-    text << prefix << bad.size() << " particle pair(s) overlap by more than max_initial_overlap = "
-         << fraction << " of the smaller diameter; worst:";
+    text << prefix << bad.size()
+         << " particle pair(s) overlap by more than max_initial_overlap = " << fraction
+         << " of the smaller diameter; worst:";
     for (std::size_t k = 0; k < std::min<std::size_t>(5, bad.size()); ++k) {
       text << "\n  ids " << bad[k].a << " and " << bad[k].b << ": " << bad[k].ratio;
     }
@@ -174,7 +155,7 @@ void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, 
       const double distance = (p.position[i] - plane.point).dot(plane.normal);
       if (distance < p.radius[i] * (1.0 - 2.0 * fraction)) {
         throw DemError(prefix + "particle id " + std::to_string(p.id[i]) + " at " +
-                       format<D>(p.position[i]) + " is outside or inside wall '" + plane.name +
+                       to_string<D>(p.position[i]) + " is outside or inside wall '" + plane.name +
                        "' (centre " + std::to_string(distance) + " m from it, radius " +
                        std::to_string(p.radius[i]) + " m)");
       }
@@ -182,10 +163,10 @@ void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, 
     WallContact<D> c;
     for (const auto& box : solver.walls().boxes) {
       const Vec<D> inside = p.position[i].cwiseMax(box.lo).cwiseMin(box.hi);
-      if (inside == p.position[i] ||
-          (box.touch(p.position[i], p.radius[i], 0.0, c) && c.overlap > 2.0 * fraction * p.radius[i])) {
+      if (inside == p.position[i] || (box.touch(p.position[i], p.radius[i], 0.0, c) &&
+                                      c.overlap > 2.0 * fraction * p.radius[i])) {
         throw DemError(prefix + "particle id " + std::to_string(p.id[i]) + " at " +
-                       format<D>(p.position[i]) + " overlaps wall '" + box.name + "'");
+                       to_string<D>(p.position[i]) + " overlaps wall '" + box.name + "'");
       }
     }
   }
@@ -199,7 +180,7 @@ WallSet<D> walls_from_scene(const scene::Scene& scene) {
   const YAML::Node geometry = scene.root()["geometry"];
   if (!geometry) return walls;
   if (const YAML::Node tank = geometry["tank"]) {
-    const Vec<D> lo = to_vec<D>(tank["min"]), hi = to_vec<D>(tank["max"]);
+    const Vec<D> lo = scene::as_vec<D>(tank["min"]), hi = scene::as_vec<D>(tank["max"]);
     const char* axis = "xyz";
     for (int a = 0; a < D; ++a) {
       Vec<D> n = Vec<D>::Zero();
@@ -210,12 +191,13 @@ WallSet<D> walls_from_scene(const scene::Scene& scene) {
   }
   int k = 0;
   for (const auto& plane : geometry["planes"]) {
-    const Vec<D> n = to_vec<D>(plane["normal"]);
-    walls.planes.push_back({"planes[" + std::to_string(k++) + "]", to_vec<D>(plane["point"]), n.normalized()});
+    const Vec<D> n = scene::as_vec<D>(plane["normal"]);
+    walls.planes.push_back(
+        {"planes[" + std::to_string(k++) + "]", scene::as_vec<D>(plane["point"]), n.normalized()});
   }
   if (const YAML::Node gate = geometry["gate"]) {
-    walls.boxes.push_back({"gate", to_vec<D>(gate["min"]), to_vec<D>(gate["max"]),
-                           to_vec<D>(gate["velocity"]), gate["start_time"].as<double>()});
+    walls.boxes.push_back({"gate", scene::as_vec<D>(gate["min"]), scene::as_vec<D>(gate["max"]),
+                           scene::as_vec<D>(gate["velocity"]), gate["start_time"].as<double>()});
   }
   return walls;
 }
@@ -224,7 +206,7 @@ template <int D>
 DemSolver<D> build_solver(const scene::Scene& scene) {
   const YAML::Node solid = scene.root()["solid"];
   DemSettings<D> settings;
-  settings.gravity = to_vec<D>(scene.root()["gravity"]);
+  settings.gravity = scene::as_vec<D>(scene.root()["gravity"]);
   if (const YAML::Node c = solid["contact"]) {
     ContactLaw law;
     law.normal_stiffness = c["stiffness"].as<double>();
@@ -240,14 +222,15 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
                             : Integrator::VelocityVerlet;
   settings.steps_per_contact = solid["steps_per_contact"].as<double>();
   if (const YAML::Node b = solid["buoyancy"]) {
-    settings.buoyancy = StillWaterBuoyancy{b["fluid_density"].as<double>(), b["surface_height"].as<double>()};
+    settings.buoyancy =
+        StillWaterBuoyancy{b["fluid_density"].as<double>(), b["surface_height"].as<double>()};
   }
 
   ParticleStore<D> particles;
   std::uint64_t next_id = 0;
   for (const auto& item : solid["particles"]) {
     const auto id = item["id"].as<std::uint64_t>();
-    particles.add(id, to_vec<D>(item["position"]), to_vec<D>(item["velocity"]),
+    particles.add(id, scene::as_vec<D>(item["position"]), scene::as_vec<D>(item["velocity"]),
                   item["diameter"].as<double>(), item["density"].as<double>());
     next_id = std::max(next_id, id + 1);
   }

@@ -73,8 +73,8 @@ class MockFluid : public protocol::PartnerHandler {
   v1::RestoreReply restore(const v1::RestoreRequest& request) override {
     io::StateReader file(request.path(), request.checksum());
     if (file.text("code") != "mock_fluid") {
-      throw protocol::PartnerFailure(v1::Error::CODE_IO, "checkpoint '" + request.path() +
-                                                             "' was not written by mock_fluid");
+      throw protocol::PartnerFailure(
+          v1::Error::CODE_IO, "checkpoint '" + request.path() + "' was not written by mock_fluid");
     }
     momentum_ = file.doubles("momentum");
     frames_->resume(static_cast<std::uint64_t>(file.integer("frames_written")));

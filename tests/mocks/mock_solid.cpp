@@ -94,8 +94,8 @@ class MockSolid : public protocol::PartnerHandler {
   v1::RestoreReply restore(const v1::RestoreRequest& request) override {
     io::StateReader file(request.path(), request.checksum());
     if (file.text("code") != "mock_solid") {
-      throw protocol::PartnerFailure(v1::Error::CODE_IO, "checkpoint '" + request.path() +
-                                                             "' was not written by mock_solid");
+      throw protocol::PartnerFailure(
+          v1::Error::CODE_IO, "checkpoint '" + request.path() + "' was not written by mock_solid");
     }
     ids_ = file.u64s("ids");
     const char* names[3] = {"x", "y", "z"};

@@ -33,13 +33,20 @@ struct MockFaults {
     for (int i = 1; i + 1 < argc; i += 2) {
       const std::string flag = argv[i];
       const std::string value = argv[i + 1];
-      if (flag == "--exit-at-step") f.exit_at = std::stoull(value);
-      else if (flag == "--hang-at-step") f.hang_at = std::stoull(value);
-      else if (flag == "--nan-at-step") f.nan_at = std::stoull(value);
-      else if (flag == "--error-at-step") f.error_at = std::stoull(value);
-      else if (flag == "--protocol-version") f.protocol_version = static_cast<std::uint32_t>(std::stoul(value));
-      else if (flag == "--token") f.token = value;
-      else if (flag == "--max-dt") f.max_dt = std::stod(value);
+      if (flag == "--exit-at-step")
+        f.exit_at = std::stoull(value);
+      else if (flag == "--hang-at-step")
+        f.hang_at = std::stoull(value);
+      else if (flag == "--nan-at-step")
+        f.nan_at = std::stoull(value);
+      else if (flag == "--error-at-step")
+        f.error_at = std::stoull(value);
+      else if (flag == "--protocol-version")
+        f.protocol_version = static_cast<std::uint32_t>(std::stoul(value));
+      else if (flag == "--token")
+        f.token = value;
+      else if (flag == "--max-dt")
+        f.max_dt = std::stod(value);
       else {
         std::cerr << argv[0] << ": unknown option " << flag << '\n';
         std::exit(64);
@@ -66,6 +73,8 @@ struct MockFaults {
   }
 };
 
-inline double sphere_volume(double d) { return M_PI * d * d * d / 6.0; }
+inline double sphere_volume(double d) {
+  return M_PI * d * d * d / 6.0;
+}
 
 }  // namespace cosim::mocks

@@ -15,8 +15,9 @@ namespace cosim::validation {
 
 // Loads configs/validation/NAME, with textual replacements applied first (for parameter sweeps:
 // {"restitution: 0.5", "restitution: 0.1"}). Fails loudly when a replacement does not apply.
-inline scene::Scene load_config(const std::string& name, const scene::Key& schema,
-                                const std::vector<std::pair<std::string, std::string>>& edits = {}) {
+inline scene::Scene load_config(
+    const std::string& name, const scene::Key& schema,
+    const std::vector<std::pair<std::string, std::string>>& edits = {}) {
   const std::string path = std::string(COSIM_SOURCE_DIR) + "/configs/validation/" + name;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("missing validation scene " + path);

@@ -31,5 +31,9 @@ void check_against_brute_force() {
   }
 }
 
-TEST(CellGrid, FindsEveryNeighbour2D) { check_against_brute_force<2>(); }
-TEST(CellGrid, FindsEveryNeighbour3D) { check_against_brute_force<3>(); }
+TEST(CellGrid, FindsEveryNeighbour2D) {
+  check_against_brute_force<2>();
+}
+TEST(CellGrid, FindsEveryNeighbour3D) {
+  check_against_brute_force<3>();
+}

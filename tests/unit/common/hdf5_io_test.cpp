@@ -11,7 +11,8 @@ using namespace cosim::io;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cosim_test_" + name + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("cosim_test_" + name + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -45,7 +46,10 @@ TEST(StateFile, RoundTripAndChecksum) {
 
 TEST(StateFile, UncommittedWriterLeavesNothing) {
   const auto dir = fresh_dir("abandon");
-  { StateWriter w((dir / "s.h5").string()); w.put("x", std::vector<double>{1}); }
+  {
+    StateWriter w((dir / "s.h5").string());
+    w.put("x", std::vector<double>{1});
+  }
   EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
 }

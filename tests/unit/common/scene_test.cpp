@@ -91,7 +91,8 @@ TEST(Scene, NegativeDensity) {
   const auto issue = single_issue(replace(kValid, "density: 1000", "density: -1000"));
   EXPECT_EQ(issue.key, "fluid.density");
   EXPECT_EQ(issue.line, 8);
-  EXPECT_NE(issue.message.find("must be greater than 0 kg/m^3"), std::string::npos) << issue.message;
+  EXPECT_NE(issue.message.find("must be greater than 0 kg/m^3"), std::string::npos)
+      << issue.message;
 }
 
 TEST(Scene, NonPositiveTimeStep) {
@@ -133,8 +134,8 @@ TEST(Scene, DuplicateParticleIds) {
 }
 
 TEST(Scene, PlainTcpOnlyOnLoopback) {
-  const auto issue = single_issue(std::string(kValid) +
-                                  "coupling:\n  transport: tcp\n  address: 0.0.0.0\n");
+  const auto issue =
+      single_issue(std::string(kValid) + "coupling:\n  transport: tcp\n  address: 0.0.0.0\n");
   EXPECT_EQ(issue.key, "coupling.address");
   EXPECT_NE(issue.message.find("curve"), std::string::npos);
 }

@@ -86,9 +86,15 @@ void check_conservation(double friction, double rolling) {
   EXPECT_LT((l1 - l0).norm(), 1e-12 * l0.norm()) << l0.transpose() << " -> " << l1.transpose();
 }
 
-TEST(DemSolver, ConservesMomentum2D) { check_conservation<2>(0.2, 0.0); }
-TEST(DemSolver, ConservesMomentum3D) { check_conservation<3>(0.2, 0.0); }
-TEST(DemSolver, ConservesMomentumWithRollingResistance3D) { check_conservation<3>(0.5, 0.1); }
+TEST(DemSolver, ConservesMomentum2D) {
+  check_conservation<2>(0.2, 0.0);
+}
+TEST(DemSolver, ConservesMomentum3D) {
+  check_conservation<3>(0.2, 0.0);
+}
+TEST(DemSolver, ConservesMomentumWithRollingResistance3D) {
+  check_conservation<3>(0.5, 0.1);
+}
 
 TEST(DemSolver, RefusesStepAboveStabilityLimit) {
   auto solver = cloud<2>(10, 0.2);
@@ -97,7 +103,8 @@ TEST(DemSolver, RefusesStepAboveStabilityLimit) {
     solver.advance(3.5 * limit, 1);
     FAIL();
   } catch (const DemError& e) {
-    EXPECT_NE(std::string(e.what()).find("use at least 4 subcycles"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use at least 4 subcycles"), std::string::npos)
+        << e.what();
   }
   EXPECT_NO_THROW(solver.advance(3.5 * limit, 4));
 }
@@ -109,7 +116,8 @@ TEST(DemSolver, NonFiniteForceNamesParticle) {
     solver.advance(solver.stable_dt(), 1);
     FAIL();
   } catch (const DemError& e) {
-    EXPECT_NE(std::string(e.what()).find("particle id 103: external force is not finite"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("particle id 103: external force is not finite"),
+              std::string::npos)
         << e.what();
   }
 }

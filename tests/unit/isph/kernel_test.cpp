@@ -15,7 +15,8 @@ void check_kernel(KernelType type) {
   const int reach = static_cast<int>(kernel.support() / step) + 1;
   double integral = 0.0;
   const int side = 2 * reach + 1;
-  const long total = D == 2 ? static_cast<long>(side) * side : static_cast<long>(side) * side * side;
+  const long total =
+      D == 2 ? static_cast<long>(side) * side : static_cast<long>(side) * side * side;
   for (long k = 0; k < total; ++k) {
     long rest = k;
     double r2 = 0.0;
@@ -38,9 +39,21 @@ void check_kernel(KernelType type) {
 
 }  // namespace
 
-TEST(Kernel, WendlandC2_2D) { check_kernel<2>(KernelType::WendlandC2); }
-TEST(Kernel, WendlandC2_3D) { check_kernel<3>(KernelType::WendlandC2); }
-TEST(Kernel, CubicSpline2D) { check_kernel<2>(KernelType::CubicSpline); }
-TEST(Kernel, CubicSpline3D) { check_kernel<3>(KernelType::CubicSpline); }
-TEST(Kernel, QuinticSpline2D) { check_kernel<2>(KernelType::QuinticSpline); }
-TEST(Kernel, QuinticSpline3D) { check_kernel<3>(KernelType::QuinticSpline); }
+TEST(Kernel, WendlandC2_2D) {
+  check_kernel<2>(KernelType::WendlandC2);
+}
+TEST(Kernel, WendlandC2_3D) {
+  check_kernel<3>(KernelType::WendlandC2);
+}
+TEST(Kernel, CubicSpline2D) {
+  check_kernel<2>(KernelType::CubicSpline);
+}
+TEST(Kernel, CubicSpline3D) {
+  check_kernel<3>(KernelType::CubicSpline);
+}
+TEST(Kernel, QuinticSpline2D) {
+  check_kernel<2>(KernelType::QuinticSpline);
+}
+TEST(Kernel, QuinticSpline3D) {
+  check_kernel<3>(KernelType::QuinticSpline);
+}

@@ -35,7 +35,9 @@ std::string rejection(const v1::SolidState& s, unsigned dim) {
 
 }  // namespace
 
-TEST(Validate, AcceptsConsistentState) { EXPECT_EQ(rejection(state3(4), 3), ""); }
+TEST(Validate, AcceptsConsistentState) {
+  EXPECT_EQ(rejection(state3(4), 3), "");
+}
 
 TEST(Validate, RejectsWrongDimension) {
   EXPECT_NE(rejection(state3(2), 2).find("dimension"), std::string::npos);
@@ -98,6 +100,7 @@ TEST(Validate, ForcesMustFollowStateOrder) {
     validate_solid_forces(f, s);
     FAIL();
   } catch (const ProtocolError& e) {
-    EXPECT_NE(std::string(e.what()).find("ids[1] is particle id 12"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ids[1] is particle id 12"), std::string::npos)
+        << e.what();
   }
 }

@@ -25,7 +25,8 @@ Impact measure(const std::string& config, double e) {
   char value[32];
   std::snprintf(value, sizeof value, "restitution: %g", e);
   const auto scene = cosim::validation::load_config(
-      config, cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()),
+      config,
+      cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()),
       {{"restitution: 0.5", value}});
   auto solver = build_solver<3>(scene);
   const bool head_on = solver.particles().size() == 2;
@@ -48,7 +49,8 @@ Impact measure(const std::string& config, double e) {
     previous = now;
   }
   solver.advance(20 * h, 20);  // leave the contact behind before reading the rebound velocity
-  const double v_out = head_on ? solver.particles().velocity[1](0) : solver.particles().velocity[0](0);
+  const double v_out =
+      head_on ? solver.particles().velocity[1](0) : solver.particles().velocity[0](0);
   return {v_out / v0, t_end - t_start, solver.settings().contact->contact_time(reduced)};
 }
 
@@ -64,12 +66,15 @@ void check(const std::string& config, double e) {
 }  // namespace
 
 class Restitution : public ::testing::TestWithParam<double> {};
-TEST_P(Restitution, WallImpact) { check("dem_wall_impact.yaml", GetParam()); }
-TEST_P(Restitution, HeadOn) { check("dem_head_on.yaml", GetParam()); }
+TEST_P(Restitution, WallImpact) {
+  check("dem_wall_impact.yaml", GetParam());
+}
+TEST_P(Restitution, HeadOn) {
+  check("dem_head_on.yaml", GetParam());
+}
 
-INSTANTIATE_TEST_SUITE_P(Dem, Restitution, ::testing::Values(0.1, 0.5, 0.9),
-                         [](const auto& info) {
-                           char name[8];
-                           std::snprintf(name, sizeof name, "e%02d", static_cast<int>(info.param * 10 + 0.5));
-                           return std::string(name);
-                         });
+INSTANTIATE_TEST_SUITE_P(Dem, Restitution, ::testing::Values(0.1, 0.5, 0.9), [](const auto& info) {
+  char name[8];
+  std::snprintf(name, sizeof name, "e%02d", static_cast<int>(info.param * 10 + 0.5));
+  return std::string(name);
+});

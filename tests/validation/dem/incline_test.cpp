@@ -23,7 +23,8 @@ struct Slope {
 template <int D>
 Slope run(const std::string& config) {
   const auto scene = cosim::validation::load_config(
-      config, cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()));
+      config,
+      cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()));
   auto solver = build_solver<D>(scene);
   const Vec<D> normal = solver.walls().planes[0].normal;
   const Vec<D> g = solver.settings().gravity;
@@ -32,8 +33,8 @@ Slope run(const std::string& config) {
   const double cos_theta = normal.dot(-g.normalized());
   const double mu = solver.settings().contact->friction;
   const bool rolls = sin_theta / cos_theta < 3.5 * mu;
-  const double expected = rolls ? 5.0 / 7.0 * g.norm() * sin_theta
-                                : g.norm() * (sin_theta - mu * cos_theta);
+  const double expected =
+      rolls ? 5.0 / 7.0 * g.norm() * sin_theta : g.norm() * (sin_theta - mu * cos_theta);
   const double h = solver.stable_dt();
   auto along = [&] { return solver.particles().velocity[0].dot(down); };
   solver.advance(0.1, static_cast<unsigned>(std::ceil(0.1 / h)));
@@ -41,15 +42,26 @@ Slope run(const std::string& config) {
   solver.advance(0.2, static_cast<unsigned>(std::ceil(0.2 / h)));
   const double measured = (along() - v1) / (solver.time() - t1);
   std::printf("%s (%s): a = %.6f m/s^2, expected %.6f (error %.3f %%)\n", config.c_str(),
-              rolls ? "rolling" : "sliding", measured, expected, 100 * (measured - expected) / expected);
+              rolls ? "rolling" : "sliding", measured, expected,
+              100 * (measured - expected) / expected);
   return {measured, expected};
 }
 
-void check(const Slope& s) { EXPECT_NEAR(s.measured, s.expected, 0.01 * s.expected); }
+void check(const Slope& s) {
+  EXPECT_NEAR(s.measured, s.expected, 0.01 * s.expected);
+}
 
 }  // namespace
 
-TEST(Incline, Sliding3D) { check(run<3>("dem_incline_sliding.yaml")); }
-TEST(Incline, Rolling3D) { check(run<3>("dem_incline_rolling.yaml")); }
-TEST(Incline, Sliding2D) { check(run<2>("dem_incline_sliding_2d.yaml")); }
-TEST(Incline, Rolling2D) { check(run<2>("dem_incline_rolling_2d.yaml")); }
+TEST(Incline, Sliding3D) {
+  check(run<3>("dem_incline_sliding.yaml"));
+}
+TEST(Incline, Rolling3D) {
+  check(run<3>("dem_incline_rolling.yaml"));
+}
+TEST(Incline, Sliding2D) {
+  check(run<2>("dem_incline_sliding_2d.yaml"));
+}
+TEST(Incline, Rolling2D) {
+  check(run<2>("dem_incline_rolling_2d.yaml"));
+}

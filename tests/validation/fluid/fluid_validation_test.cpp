@@ -1,9 +1,9 @@
 // Fluid validation on the scenes of configs/validation/ (in-process, at CI resolution).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <array>
 #include <fstream>
 
 #include "../config_scene.hpp"
@@ -15,7 +15,8 @@ using namespace cosim::isph;
 namespace {
 
 cosim::scene::Key schema() {
-  return cosim::scene::scene_schema(fluid_section_schema(), cosim::scene::unchecked_section("solid"));
+  return cosim::scene::scene_schema(fluid_section_schema(),
+                                    cosim::scene::unchecked_section("solid"));
 }
 
 // Steps to t_end as cosim would: never a sliver of a step at the end (the density relaxation
@@ -37,7 +38,8 @@ TEST(Ppe, SolversAgree) {
   for (const char* solver : {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab"}) {
     const auto scene = cosim::validation::load_config(
         "isph_hydrostatic.yaml", schema(),
-        {{"particle_spacing: 0.005", std::string("particle_spacing: 0.005\n  ppe: {solver: ") + solver + "}"}});
+        {{"particle_spacing: 0.005",
+          std::string("particle_spacing: 0.005\n  ppe: {solver: ") + solver + "}"}});
     auto fluid = build_solver<2>(scene);
     for (int k = 0; k < 30; ++k) fluid.step(2e-3);
     pressures.push_back(fluid.particles().pressure);
@@ -92,8 +94,8 @@ TEST(DamBreak, ConservesMassAndVolume) {
     }
     // Reported, not asserted: at this resolution the front leads the experiment by 12-18 %,
     // outside the 10 % that issue 3 asks for (docs/validation.md).
-    std::printf("dam break: T = %.3f Z = %.3f, Martin & Moyce %.3f (%+.1f %%)\n", t_ref[k], z, z_ref[k],
-                100 * (z - z_ref[k]) / z_ref[k]);
+    std::printf("dam break: T = %.3f Z = %.3f, Martin & Moyce %.3f (%+.1f %%)\n", t_ref[k], z,
+                z_ref[k], 100 * (z - z_ref[k]) / z_ref[k]);
   }
 }
 
@@ -116,9 +118,10 @@ TEST(Hydrostatic, StaysInPlace) {
     }
   }
   const double rms = std::sqrt(err2 / interior) / (1000 * 9.81 * 0.2);
-  std::printf("hydrostatic at 2 s: RMS pressure error %.4f of rho g H, peak speed %.4f m/s "
-              "(%.2e sqrt(gH)), top particle %.4f m\n",
-              rms, speed, speed / std::sqrt(9.81 * 0.2), top);
+  std::printf(
+      "hydrostatic at 2 s: RMS pressure error %.4f of rho g H, peak speed %.4f m/s "
+      "(%.2e sqrt(gH)), top particle %.4f m\n",
+      rms, speed, speed / std::sqrt(9.81 * 0.2), top);
   EXPECT_NEAR(top, 0.1975, 0.005);
   EXPECT_LT(speed, std::sqrt(9.81 * 0.005));
 }
@@ -131,7 +134,8 @@ TEST(PorousDamBreak, WaterSeepsThroughTheDam) {
   const auto scene = cosim::validation::load_config("isph_porous_dam_break.yaml", schema());
   auto fluid = build_solver<2>(scene);
   const std::size_t n = fluid.particles().fluid_count;
-  std::ifstream data(std::string(COSIM_SOURCE_DIR) + "/tests/validation/data/liu_1999_porous_dam_break.csv");
+  std::ifstream data(std::string(COSIM_SOURCE_DIR) +
+                     "/tests/validation/data/liu_1999_porous_dam_break.csv");
   std::vector<std::array<double, 3>> measured;
   for (std::string line; std::getline(data, line);) {
     if (line.empty() || line[0] == '#' || line[0] == 't') continue;
@@ -145,9 +149,11 @@ TEST(PorousDamBreak, WaterSeepsThroughTheDam) {
     const auto& p = fluid.particles();
     double top = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (std::abs(p.position[i](0) - x) > 0.75 * dx || p.position[i](1) + 0.5 * dx <= top) continue;
+      if (std::abs(p.position[i](0) - x) > 0.75 * dx || p.position[i](1) + 0.5 * dx <= top)
+        continue;
       int close = 0;
-      for (std::size_t j = 0; j < n && close < 2; ++j) close += (p.position[j] - p.position[i]).norm() < 1.5 * dx;
+      for (std::size_t j = 0; j < n && close < 2; ++j)
+        close += (p.position[j] - p.position[i]).norm() < 1.5 * dx;
       if (close >= 2) top = p.position[i](1) + 0.5 * dx;
     }
     return top;

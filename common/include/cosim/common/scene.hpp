@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cosim/common/scene_schema.hpp"
+#include "cosim/common/vector_types.hpp"
 
 namespace cosim::scene {
 
@@ -33,6 +34,9 @@ class Scene {
   int dimension() const { return dimension_; }
   bool has(const std::string& section) const { return static_cast<bool>(root_[section]); }
 
+  // "file:line:column: key 'KEY': " for an error about `node`.
+  std::string location(const YAML::Node& node, const std::string& key) const;
+
  private:
   YAML::Node root_;
   std::string path_;
@@ -42,5 +46,13 @@ class Scene {
 
 // Helpers for reading validated values.
 std::vector<double> as_vector(const YAML::Node& node);
+
+template <int D>
+Vec<D> as_vec(const YAML::Node& node) {
+  const auto v = as_vector(node);
+  Vec<D> out;
+  for (int a = 0; a < D; ++a) out(a) = v[static_cast<std::size_t>(a)];
+  return out;
+}
 
 }  // namespace cosim::scene

@@ -73,14 +73,40 @@ struct Key {
   }
   static Key free(std::string name) { return make(std::move(name), Type::Free); }
 
-  Key&& unit(std::string u) && { unit_text = std::move(u); return std::move(*this); }
-  Key&& meaning(std::string m) && { meaning_text = std::move(m); return std::move(*this); }
-  Key&& fallback(std::string d) && { default_text = std::move(d); return std::move(*this); }
-  Key&& required() && { is_required = true; return std::move(*this); }
-  Key&& at_least(double v) && { lower = v; lower_exclusive = false; return std::move(*this); }
-  Key&& above(double v) && { lower = v; lower_exclusive = true; return std::move(*this); }
-  Key&& at_most(double v) && { upper = v; return std::move(*this); }
-  Key&& checked(decltype(check) c) && { check = std::move(c); return std::move(*this); }
+  Key&& unit(std::string u) && {
+    unit_text = std::move(u);
+    return std::move(*this);
+  }
+  Key&& meaning(std::string m) && {
+    meaning_text = std::move(m);
+    return std::move(*this);
+  }
+  Key&& fallback(std::string d) && {
+    default_text = std::move(d);
+    return std::move(*this);
+  }
+  Key&& required() && {
+    is_required = true;
+    return std::move(*this);
+  }
+  Key&& at_least(double v) && {
+    lower = v;
+    lower_exclusive = false;
+    return std::move(*this);
+  }
+  Key&& above(double v) && {
+    lower = v;
+    lower_exclusive = true;
+    return std::move(*this);
+  }
+  Key&& at_most(double v) && {
+    upper = v;
+    return std::move(*this);
+  }
+  Key&& checked(decltype(check) c) && {
+    check = std::move(c);
+    return std::move(*this);
+  }
 
   const Key* child(const std::string& child_name) const;
 
@@ -96,8 +122,8 @@ struct Key {
 // Where a scene error is and what it says.
 struct SceneIssue {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based
+  int line = 0;     // 1-based; 0 when unknown
+  int column = 0;   // 1-based
   std::string key;  // dotted path, e.g. "fluid.density" or "solid.particles[3].diameter"
   std::string message;
 
@@ -117,7 +143,8 @@ class ErrorSink {
 };
 
 // The key closest to `word` by edit distance, if close enough to be a likely typo.
-std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& options);
+std::optional<std::string> nearest(const std::string& word,
+                                   const std::vector<std::string>& options);
 
 std::string type_name(const Key& key);
 

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <sstream>
+#include <string>
 
 namespace cosim {
 
@@ -34,6 +36,16 @@ inline Spin<D> moment(const Vec<D>& r, const Vec<D>& f) {
   } else {
     return r.cross(f);
   }
+}
+
+// "(x, y[, z])" for messages.
+template <int D>
+std::string to_string(const Vec<D>& v) {
+  std::ostringstream out;
+  out << '(';
+  for (int a = 0; a < D; ++a) out << (a ? ", " : "") << v(a);
+  out << ')';
+  return out.str();
 }
 
 }  // namespace cosim

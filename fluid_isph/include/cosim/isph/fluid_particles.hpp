@@ -25,7 +25,7 @@ struct FluidParticles {
   std::vector<double> density;   // kg/m^3: particle density <rho_bar> = sum_j m_j W_ij
   std::vector<double> porosity;  // eps in (0, 1]
   std::vector<std::uint8_t> free_surface;
-  std::vector<int> moving_wall;  // boundary: index of its moving wall, -1 for fixed
+  std::vector<int> moving_wall;     // boundary: index of its moving wall, -1 for fixed
   std::vector<std::uint8_t> dummy;  // boundary behind the wall layer
   std::vector<long> anchor;         // dummy: the nearest wall particle, whose pressure it mirrors
 

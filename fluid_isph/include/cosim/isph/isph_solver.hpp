@@ -48,24 +48,24 @@ struct PorousResistance {
 template <int D>
 struct MovingWall {
   Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();  // m, at t = 0
-  Vec<D> velocity = Vec<D>::Zero();  // m/s
-  double start_time = 0.0;           // s
+  Vec<D> velocity = Vec<D>::Zero();                 // m/s
+  double start_time = 0.0;                          // s
 };
 
 template <int D>
 struct IsphSettings {
   Vec<D> gravity = Vec<D>::Zero();
-  double density = 1000.0;         // rho_f, kg/m^3
-  double viscosity = 1e-6;         // nu_w, m^2/s
-  bool viscous = true;             // the viscous term is a named effect
+  double density = 1000.0;            // rho_f, kg/m^3
+  double viscosity = 1e-6;            // nu_w, m^2/s
+  bool viscous = true;                // the viscous term is a named effect
   std::optional<double> smagorinsky;  // sub-particle-scale turbulence constant C_s
   KernelType kernel = KernelType::WendlandC2;
-  double spacing = 0.0;            // dx, m
-  double smoothing_ratio = 1.3;    // h / dx
-  double relaxation = 0.2;         // alpha of Eq. 20
+  double spacing = 0.0;                  // dx, m
+  double smoothing_ratio = 1.3;          // h / dx
+  double relaxation = 0.2;               // alpha of Eq. 20
   double free_surface_threshold = 0.97;  // <rho_bar> / rho0_bar below this: p = 0
   double cfl = 0.25;
-  double shifting = 0.0;  // A of Fickian particle shifting; 0: off
+  double shifting = 0.0;            // A of Fickian particle shifting; 0: off
   bool corrected_gradient = false;  // true: renormalized difference gradient instead of Eq. 14
   PpeSolverType solver = PpeSolverType::CgIncompleteCholesky;
   double solver_tolerance = 1e-8;
@@ -73,7 +73,8 @@ struct IsphSettings {
   std::vector<PorousZone<D>> porous_zones;  // none: clear fluid, porosity code not run
   PorousResistance resistance;
   Vec<D> tank_lo = Vec<D>::Zero(), tank_hi = Vec<D>::Zero();  // the fluid domain (tank walls)
-  Vec<D> domain_lo = Vec<D>::Zero(), domain_hi = Vec<D>::Zero();  // a fluid particle outside stops the run
+  Vec<D> domain_lo = Vec<D>::Zero(),
+         domain_hi = Vec<D>::Zero();  // a fluid particle outside stops the run
 };
 
 struct IsphStepStats {
@@ -96,7 +97,8 @@ struct IsphPhaseSeconds {
 template <int D>
 class IsphSolver {
  public:
-  IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles, std::vector<MovingWall<D>> walls);
+  IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
+             std::vector<MovingWall<D>> walls);
 
   // Largest stable step for the current state (s): CFL, viscous and body-force limits.
   double stable_dt() const;

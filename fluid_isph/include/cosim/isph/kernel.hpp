@@ -69,8 +69,10 @@ class Kernel {
         break;
       }
       case KernelType::CubicSpline:
-        if (q < 1.0) d = -3.0 * q + 2.25 * q * q;
-        else if (q < 2.0) d = -0.75 * (2.0 - q) * (2.0 - q);
+        if (q < 1.0)
+          d = -3.0 * q + 2.25 * q * q;
+        else if (q < 2.0)
+          d = -0.75 * (2.0 - q) * (2.0 - q);
         break;
       case KernelType::QuinticSpline:
         if (q < 3.0) d -= 5.0 * std::pow(3.0 - q, 4);

@@ -41,7 +41,10 @@ class PartnerLink {
   void abort(const std::string& reason);
 
   void set_step(std::uint64_t step) { step_ = step; }
-  void set_last_completed(std::uint64_t step, bool any) { last_completed_ = step; any_completed_ = any; }
+  void set_last_completed(std::uint64_t step, bool any) {
+    last_completed_ = step;
+    any_completed_ = any;
+  }
 
   // "fluid partner 'mock_fluid' (pid 123)"
   std::string describe() const;

@@ -25,7 +25,8 @@ class MetricsCsv {
   MetricsCsv(std::string path, std::uint64_t first_step);
 
   void row(std::uint64_t step, double time, double dt, std::uint32_t subcycles,
-           const StepTimings& timings, const google::protobuf::RepeatedPtrField<cosim::v1::Stat>* fluid,
+           const StepTimings& timings,
+           const google::protobuf::RepeatedPtrField<cosim::v1::Stat>* fluid,
            const google::protobuf::RepeatedPtrField<cosim::v1::Stat>* solid);
 
  private:

@@ -21,9 +21,10 @@ enum RunExit : int {
 };
 
 struct RunOptions {
-  std::string scene_path;                     // the scene to run (unused with restart)
+  std::string scene_path;                       // the scene to run (unused with restart)
   std::optional<std::string> restart_manifest;  // resume from this checkpoint manifest
-  std::optional<std::uint64_t> stop_at_step;  // stop (with a checkpoint) once this many steps are done
+  std::optional<std::uint64_t>
+      stop_at_step;  // stop (with a checkpoint) once this many steps are done
   std::optional<std::string> output_directory;  // overrides output.directory
 };
 

@@ -59,9 +59,9 @@ struct PartnerIdentity {
 
 // Exit codes of serve_partner, also the process exit codes of the solver executables.
 enum PartnerExit : int {
-  kPartnerDone = 0,          // orderly Shutdown
-  kPartnerFailed = 2,        // a request failed; an Error was sent
-  kPartnerRefused = 3,       // the orchestrator refused the Hello
+  kPartnerDone = 0,              // orderly Shutdown
+  kPartnerFailed = 2,            // a request failed; an Error was sent
+  kPartnerRefused = 3,           // the orchestrator refused the Hello
   kPartnerLostOrchestrator = 4,  // no message within the timeout, or the orchestrator died
 };
 

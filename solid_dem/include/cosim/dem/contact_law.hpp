@@ -27,6 +27,16 @@ struct ContactLaw {
   double tangential_damping(double reduced_mass) const {
     return 2.0 * damping_ratio() * std::sqrt(reduced_mass * tangential_stiffness);
   }
+  // The same, with the logarithm and roots that do not depend on the pair done once: the
+  // contact loop calls these for every contact of every step.
+  struct Prepared {
+    double normal_factor;      // 2 zeta sqrt(k_n)
+    double tangential_factor;  // 2 zeta sqrt(k_t)
+  };
+  Prepared prepared() const {
+    const double zeta = damping_ratio();
+    return {2.0 * zeta * std::sqrt(normal_stiffness), 2.0 * zeta * std::sqrt(tangential_stiffness)};
+  }
   // Duration of a normal impact (s): half a period of the damped oscillator.
   double contact_time(double reduced_mass) const {
     const double zeta = damping_ratio();

@@ -68,10 +68,10 @@ struct ContactSummary {
 };
 
 struct EnergySummary {
-  double kinetic = 0.0;      // J, translation
-  double rotational = 0.0;   // J
-  double potential = 0.0;    // J, gravity, relative to the origin
-  double elastic = 0.0;      // J, normal and tangential springs
+  double kinetic = 0.0;     // J, translation
+  double rotational = 0.0;  // J
+  double potential = 0.0;   // J, gravity, relative to the origin
+  double elastic = 0.0;     // J, normal and tangential springs
   double total() const { return kinetic + rotational + potential + elastic; }
 };
 

@@ -29,16 +29,16 @@ inline double sphere_inertia(double mass, double diameter) {
 template <int D>
 struct ParticleStore {
   std::vector<std::uint64_t> id;
-  std::vector<Vec<D>> position;          // m
-  std::vector<Vec<D>> velocity;          // m/s
+  std::vector<Vec<D>> position;           // m
+  std::vector<Vec<D>> velocity;           // m/s
   std::vector<Spin<D>> angular_velocity;  // rad/s
-  std::vector<double> radius;            // m
-  std::vector<double> density;           // kg/m^3
-  std::vector<double> mass;              // kg
-  std::vector<double> inertia;           // kg m^2
-  std::vector<Vec<D>> force;             // N: contacts, gravity, buoyancy (not external)
-  std::vector<Spin<D>> torque;           // N m
-  std::vector<Vec<D>> external_force;    // N: from the coupling (fluid drag), held over a step
+  std::vector<double> radius;             // m
+  std::vector<double> density;            // kg/m^3
+  std::vector<double> mass;               // kg
+  std::vector<double> inertia;            // kg m^2
+  std::vector<Vec<D>> force;              // N: contacts, gravity, buoyancy (not external)
+  std::vector<Spin<D>> torque;            // N m
+  std::vector<Vec<D>> external_force;     // N: from the coupling (fluid drag), held over a step
 
   std::size_t size() const { return id.size(); }
 
