@@ -162,7 +162,7 @@ void DemSolver<D>::compute_forces(double h) {
     for (const auto& box : walls_.boxes) v_max = std::max(v_max, box.velocity.norm());
     skin = v_max * h;
   }
-  if (contacts) grid_.build(p_.position, 2.0 * max_radius_ + skin);
+  if (contacts) update_neighbour_list(skin);
   seconds_.neighbours += since(t0);
   t0 = Clock::now();
 
@@ -214,14 +214,14 @@ void DemSolver<D>::compute_forces(double h) {
         next.push_back(previous ? *previous : HistoryEntry<D>{key, Vec<D>::Zero()});
         return &next.back();
       };
-      grid_.for_each_near(xi_pos, [&](int j) {
-        if (static_cast<std::size_t>(j) == i) return;
+      for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+        const std::size_t j = list_[k];
         const Vec<D> d = xi_pos - p_.position[j];
         const double reach = ri + p_.radius[j];
         const double dist2 = d.squaredNorm();
-        if (dist2 >= (reach + skin) * (reach + skin)) return;
+        if (dist2 >= (reach + skin) * (reach + skin)) continue;
         const double dist = std::sqrt(dist2);
-        if (dist == 0.0) return;  // coincident centres: no normal direction (refused at setup)
+        if (dist == 0.0) continue;  // coincident centres: no normal direction (refused at setup)
         const Vec<D> nrm = d / dist;
         const double mi = p_.mass[i], mj = p_.mass[j];
         const double reduced = mi * mj / (mi + mj);
@@ -242,7 +242,7 @@ void DemSolver<D>::compute_forces(double h) {
                              overlap > 0.0 ? with_spring(p_.id[j]) : nullptr, h, verlet_h);
         f += r.force;
         torque += r.torque;
-      });
+      }
       std::uint64_t wall_index = 0;
       auto wall = [&](const WallContact<D>& c) {
         const double arm = ri - 0.5 * std::max(0.0, c.overlap);
@@ -274,6 +274,46 @@ void DemSolver<D>::compute_forces(double h) {
   std::swap(history_, next_history_);
   forces_valid_ = true;
   seconds_.contacts += since(t0);
+}
+
+template <int D>
+void DemSolver<D>::update_neighbour_list(double onset_skin) {
+  // Verlet list: every pair closer than the contact distance plus a skin, kept until some
+  // particle has moved half the skin. Each particle lists its partners in index order, so the
+  // force sums do not depend on when the list was built (restarts stay bitwise).
+  const std::size_t n = p_.size();
+  const double skin = std::max(0.3 * max_radius_, 2.0 * onset_skin);
+  bool rebuild = list_start_.size() != n + 1 || skin > list_skin_;
+  if (!rebuild) {
+    const double limit = 0.5 * (list_skin_ - onset_skin);
+    for (std::size_t i = 0; i < n && !rebuild; ++i) {
+      rebuild = (p_.position[i] - list_reference_[i]).squaredNorm() > limit * limit;
+    }
+  }
+  if (!rebuild) return;
+  list_skin_ = skin;
+  list_reference_ = p_.position;
+  grid_.build(p_.position, 2.0 * max_radius_ + skin);
+  std::vector<std::vector<std::size_t>> partners(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& mine = partners[i];
+    grid_.for_each_near(p_.position[i], [&](int j) {
+      const std::size_t other = static_cast<std::size_t>(j);
+      if (other == i) return;
+      const double reach = p_.radius[i] + p_.radius[other] + skin;
+      if ((p_.position[i] - p_.position[other]).squaredNorm() < reach * reach)
+        mine.push_back(other);
+    });
+    std::sort(mine.begin(), mine.end());
+  }
+  list_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) list_start_[i + 1] = list_start_[i] + partners[i].size();
+  list_.resize(list_start_[n]);
+  for (std::size_t i = 0; i < n; ++i)
+    std::copy(partners[i].begin(), partners[i].end(),
+              list_.begin() + static_cast<long>(list_start_[i]));
+  ++list_builds_;
 }
 
 template <int D>

@@ -106,6 +106,7 @@ class DemSolver {
 
  private:
   void compute_forces(double h);
+  void update_neighbour_list(double onset_skin);
   void kick(double h);
   void drift(double h);
   void check_finite() const;
@@ -114,6 +115,10 @@ class DemSolver {
   ParticleStore<D> p_;
   WallSet<D> walls_;
   CellGrid<D> grid_;
+  std::vector<std::size_t> list_start_, list_;  // Verlet list (CSR)
+  std::vector<Vec<D>> list_reference_;          // positions when it was built
+  double list_skin_ = 0.0;
+  std::uint64_t list_builds_ = 0;
   std::vector<std::vector<HistoryEntry<D>>> history_, next_history_;
   std::vector<Vec<D>> predicted_velocity_;  // scratch of compute_forces
   std::vector<Spin<D>> predicted_spin_;
