@@ -154,25 +154,39 @@ void IsphSolver<D>::update_porosity() {
     return;
   }
   // Kernel-smoothed zone porosity, so that eps and the coefficients of Eqs. 7-10 vary over a
-  // kernel width instead of jumping at the zone face.
-  std::vector<double> eps(p_.fluid_count);
+  // few kernel widths instead of jumping at the zone face: one pass leaves a transition of two
+  // particle spacings, where clear-water particles entering the zone go unstable at fine
+  // resolution; `porosity_smoothing` passes widen it.
+  std::vector<double> value(n), next(n);
+  for (std::size_t i = 0; i < n; ++i) value[i] = zone_porosity(p_.position[i]);
+  for (int pass = 0; pass < s_.porosity_smoothing; ++pass) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
-    double num = kernel_.w(0.0) * zone_porosity(p_.position[i]);
-    double den = kernel_.w(0.0);
-    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-      num += nbr_w_[k] * zone_porosity(p_.position[nbr_[k]]);
-      den += nbr_w_[k];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p_.is_dummy(i)) {
+        next[i] = value[i];
+        continue;
+      }
+      double num = kernel_.w(0.0) * value[i];
+      double den = kernel_.w(0.0);
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+        num += nbr_w_[k] * value[nbr_[k]];
+        den += nbr_w_[k];
+      }
+      next[i] = num / den;
     }
-    eps[i] = num / den;
+    std::swap(value, next);
   }
-  for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.porosity[i] = eps[i];
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.porosity[i] = value[i];
   for (std::size_t i = p_.fluid_count; i < n; ++i) p_.porosity[i] = zone_porosity(p_.position[i]);
 }
 
 template <int D>
 void IsphSolver<D>::update_density_and_surface() {
   const double w0 = kernel_.w(0.0);
+  kernel_density_.resize(p_.size());
+  for (std::size_t i = p_.fluid_count; i < p_.size(); ++i) {
+    kernel_density_[i] = p_.porosity[i] * s_.density;  // boundary: reference
+  }
   std::size_t surface = 0;
   double err_sum = 0.0, err_max = 0.0;
   std::size_t interior = 0;
@@ -186,6 +200,11 @@ void IsphSolver<D>::update_density_and_surface() {
     const double target = p_.porosity[i] * s_.density;
     const bool at_surface = rho < s_.free_surface_threshold * target;
     p_.free_surface[i] = at_surface;
+    // The SPH sums weight each neighbour by its volume m / rho. Inside, the kernel density keeps
+    // the volumes tiling space even where masses meet a different porosity (a clear-water
+    // particle entering a porous zone has twice the volume its target density implies); at the
+    // free surface, where the kernel is truncated, the reference density is used.
+    kernel_density_[i] = at_surface ? target : rho;
     if (!p_.is_fluid(i)) continue;  // a dry wall particle: p = 0 like the free surface
     if (at_surface) {
       ++surface;
@@ -204,7 +223,6 @@ void IsphSolver<D>::update_density_and_surface() {
 template <int D>
 void IsphSolver<D>::predict(double dt) {
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
-  const double rho0 = s_.density;
   const std::size_t nf = p_.fluid_count;
   predicted_.resize(p_.size());
   for (std::size_t j = nf; j < p_.size(); ++j) predicted_[j] = wall_velocity(p_.moving_wall[j]);
@@ -218,7 +236,7 @@ void IsphSolver<D>::predict(double dt) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
         const Vec<D> vj =
             p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
-        const double vol = p_.mass[j] / (p_.porosity[j] * rho0);
+        const double vol = p_.mass[j] / kernel_density_[j];
         grad += vol * (vj - p_.velocity[i]) * (nbr_f_[k] * nbr_r_[k]).transpose();
       }
       const Eigen::Matrix<double, D, D> strain = 0.5 * (grad + grad.transpose());
@@ -230,13 +248,13 @@ void IsphSolver<D>::predict(double dt) {
   for (std::size_t i = 0; i < nf; ++i) {
     const double eps = p_.porosity[i];
     const double cr = porous ? inertia_coefficient(eps) : 1.0;
-    const double rho_i = eps * rho0;
+    const double rho_i = kernel_density_[i];
     Vec<D> rate = s_.gravity / cr;  // (eps / C_r) g / eps
     if (s_.viscous || s_.smagorinsky) {
       Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        const double rho_j = p_.porosity[j] * rho0;
+        const double rho_j = kernel_density_[j];
         const Vec<D> vj =
             p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
         const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
@@ -282,8 +300,9 @@ void IsphSolver<D>::solve_pressure(double dt) {
     const long row = unknown[i];
     if (row < 0) continue;
     const double eps = p_.porosity[i];
-    const double rho_i = eps * rho0;  // rho0_bar of particle i
-    double divergence = 0.0;          // Eq. 13
+    const double target = eps * rho0;  // rho0_bar of particle i
+    const double rho_i = kernel_density_[i];
+    double divergence = 0.0;  // Eq. 13
     double diagonal = 0.0;
     auto& entries = rows[static_cast<std::size_t>(row)];
     entries.clear();
@@ -291,7 +310,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
       const std::size_t j = static_cast<std::size_t>(nbr_[k]);
       const Vec<D> grad = nbr_f_[k] * nbr_r_[k];
       divergence += p_.mass[j] * (predicted_[j] - predicted_[i]).dot(grad);
-      const double rho_j = p_.porosity[j] * rho0;
+      const double rho_j = kernel_density_[j];
       // Eq. 15 with the masses averaged, so the matrix is symmetric (exact for equal masses).
       const double c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) *
                        nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
@@ -307,7 +326,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     // Eq. 20
     const double source =
         cr / eps *
-        (rho_i / dt * divergence + s_.relaxation * eps * (rho_i - p_.density[i]) / (dt * dt));
+        (target / dt * divergence + s_.relaxation * eps * (target - p_.density[i]) / (dt * dt));
     rhs(row) = -source;
     x(row) = p_.pressure[i];  // warm start
   }
@@ -348,7 +367,7 @@ void IsphSolver<D>::correct(double dt) {
 #pragma omp parallel for schedule(static) reduction(max : max_speed)
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {
     const double eps = p_.porosity[i];
-    const double rho_i = eps * rho0;
+    const double rho_i = kernel_density_[i];
     Vec<D> grad = Vec<D>::Zero();
     if (s_.corrected_gradient) {
       // First-order consistent gradient: differences of p, renormalized by the kernel's moment
@@ -357,7 +376,7 @@ void IsphSolver<D>::correct(double dt) {
       Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        const double volume = p_.mass[j] / (p_.porosity[j] * rho0);
+        const double volume = p_.mass[j] / kernel_density_[j];
         const Vec<D> gw = nbr_f_[k] * nbr_r_[k];
         grad += volume * (p_.pressure[j] - p_.pressure[i]) * gw;
         moment -= volume * gw * nbr_r_[k].transpose();
@@ -368,14 +387,14 @@ void IsphSolver<D>::correct(double dt) {
     } else {
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {  // Eq. 14
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        const double rho_j = p_.porosity[j] * rho0;
+        const double rho_j = kernel_density_[j];
         grad += p_.mass[j] * (p_.pressure[j] / (rho_j * rho_j) + p_.pressure[i] / (rho_i * rho_i)) *
                 (nbr_f_[k] * nbr_r_[k]);
       }
       grad *= rho_i;
     }
     const double cr = porous ? inertia_coefficient(eps) : 1.0;
-    p_.velocity[i] = predicted_[i] - dt * (eps / cr) * grad / rho_i;
+    p_.velocity[i] = predicted_[i] - dt * (eps / cr) * grad / (eps * rho0);  // Eq. 6: rho_bar
     max_speed = std::max(max_speed, p_.velocity[i].norm() / eps);
   }
   stats_.max_speed = max_speed;
@@ -391,7 +410,7 @@ void IsphSolver<D>::correct(double dt) {
       Vec<D> grad_c = Vec<D>::Zero();
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        grad_c += p_.mass[j] / (p_.porosity[j] * rho0) * nbr_f_[k] * nbr_r_[k];
+        grad_c += p_.mass[j] / kernel_density_[j] * nbr_f_[k] * nbr_r_[k];
       }
       Vec<D> shift = -amount * grad_c;
       if (p_.free_surface[i] && grad_c.norm() > 0) {

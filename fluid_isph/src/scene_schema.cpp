@@ -107,6 +107,13 @@ scene::Key fluid_section_schema() {
                         })
           .fallback("[]")
           .meaning("fixed porous media (Akbari's unified equation); none: clear fluid"));
+  keys.push_back(Key::integer("porosity_smoothing")
+                     .at_least(1)
+                     .at_most(10)
+                     .fallback("1")
+                     .meaning("kernel-smoothing passes of the porous zones' porosity (each widens "
+                              "the transition at a "
+                              "zone face by about one kernel radius)"));
   keys.push_back(Key::section("resistance",
                               {
                                   Key::number("alpha_c").above(0).fallback("200").meaning(

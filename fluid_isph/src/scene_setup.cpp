@@ -54,6 +54,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
   s.free_surface_threshold = fluid["free_surface_threshold"].as<double>();
   s.cfl = fluid["cfl"].as<double>();
   s.shifting = fluid["shifting"].as<double>();
+  s.porosity_smoothing = fluid["porosity_smoothing"].as<int>();
   s.corrected_gradient = fluid["pressure_gradient"].as<std::string>() == "corrected";
   s.solver = ppe_solver_from_name(fluid["ppe"]["solver"].as<std::string>());
   s.solver_tolerance = fluid["ppe"]["tolerance"].as<double>();

@@ -99,8 +99,10 @@ TEST(DamBreak, ConservesMassAndVolume) {
   }
 }
 
-// Still water: after 2 s no particle has left, the surface is still at 0.2 m within one
-// spacing, and the column never blew up (peak speed bounded by sqrt(g dx)).
+// Still water: after 2 s the interior pressure is within 1 % of rho g h (RMS over interior
+// particles, relative to rho g H), the surface is still at 0.2 m within one spacing, and the
+// peak speed stays below sqrt(g dx). Issue 3 asks for a peak below 1e-3 sqrt(g H), which we do
+// not reach yet (docs/validation.md); the value is printed.
 TEST(Hydrostatic, StaysInPlace) {
   const auto scene = cosim::validation::load_config("isph_hydrostatic.yaml", schema());
   auto fluid = build_solver<2>(scene);
@@ -122,6 +124,7 @@ TEST(Hydrostatic, StaysInPlace) {
       "hydrostatic at 2 s: RMS pressure error %.4f of rho g H, peak speed %.4f m/s "
       "(%.2e sqrt(gH)), top particle %.4f m\n",
       rms, speed, speed / std::sqrt(9.81 * 0.2), top);
+  EXPECT_LT(rms, 0.01);
   EXPECT_NEAR(top, 0.1975, 0.005);
   EXPECT_LT(speed, std::sqrt(9.81 * 0.005));
 }

@@ -72,6 +72,7 @@ struct IsphSettings {
   int solver_max_iterations = 2000;
   std::vector<PorousZone<D>> porous_zones;  // none: clear fluid, porosity code not run
   PorousResistance resistance;
+  int porosity_smoothing = 1;  // kernel-smoothing passes of the zone porosity
   Vec<D> tank_lo = Vec<D>::Zero(), tank_hi = Vec<D>::Zero();  // the fluid domain (tank walls)
   Vec<D> domain_lo = Vec<D>::Zero(),
          domain_hi = Vec<D>::Zero();  // a fluid particle outside stops the run
@@ -144,6 +145,7 @@ class IsphSolver {
   std::vector<Vec<D>> predicted_;  // v*
   std::vector<Vec<D>> shift_;      // particle shifting of this step
   std::vector<double> eddy_viscosity_;
+  std::vector<double> kernel_density_;  // density that sets each particle's volume in the sums
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   IsphStepStats stats_;
