@@ -213,6 +213,13 @@ double StateReader::number(const std::string& attribute) const {
 std::int64_t StateReader::integer(const std::string& attribute) const {
   return read_attribute<std::int64_t>(file_, path_, attribute, H5T_NATIVE_INT64);
 }
+void StateReader::require_code(const std::string& code) const {
+  const std::string writer = text("code");
+  if (writer != code) {
+    fail(path_, "was written by '" + writer + "', not by " + code);
+  }
+}
+
 std::string StateReader::text(const std::string& attribute) const {
   hid_t attr = H5Aopen(file_, attribute.c_str(), H5P_DEFAULT);
   if (attr < 0) fail(path_, "has no attribute '" + attribute + "'");

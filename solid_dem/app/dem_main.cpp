@@ -86,26 +86,19 @@ class SessionD : public protocol::PartnerSession {
   }
 
   std::string checkpoint(const std::string& path) override {
-    io::StateWriter file(path);
-    file.attribute("code", std::string("dem"));
-    file.attribute("frames_written", static_cast<std::int64_t>(frames_->frames_written()));
-    solver_.write_state(file);
-    return file.commit();
+    return io::write_checkpoint(path, "dem", frames_->frames_written(),
+                                [&](io::StateWriter& file) { solver_.write_state(file); });
   }
 
   v1::RestoreReply restore(const v1::RestoreRequest& request) override {
-    io::StateReader file(request.path(), request.checksum());
-    if (file.text("code") != "dem") {
-      throw PartnerFailure(v1::Error::CODE_IO, "checkpoint '" + request.path() +
-                                                   "' was written by '" + file.text("code") +
-                                                   "', not by dem");
-    }
     try {
+      io::StateReader file(request.path(), request.checksum());
+      file.require_code("dem");
       solver_.read_state(file);
-    } catch (const DemError& e) {
+      frames_->resume(static_cast<std::uint64_t>(file.integer("frames_written")));
+    } catch (const std::runtime_error& e) {  // IoError or the solver's own refusal
       throw PartnerFailure(v1::Error::CODE_IO, e.what());
     }
-    frames_->resume(static_cast<std::uint64_t>(file.integer("frames_written")));
     v1::RestoreReply reply;
     reply.set_step(request.step());
     reply.set_time(request.time());

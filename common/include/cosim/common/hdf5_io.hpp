@@ -57,6 +57,8 @@ class StateReader {
   std::vector<std::uint64_t> u64s(const std::string& name) const;
   std::vector<std::int64_t> i64s(const std::string& name) const;
   double number(const std::string& attribute) const;
+  // Refuses a partner checkpoint written by another code (its "code" attribute).
+  void require_code(const std::string& code) const;
   std::int64_t integer(const std::string& attribute) const;
   std::string text(const std::string& attribute) const;
   const std::string& path() const { return path_; }
@@ -65,6 +67,18 @@ class StateReader {
   std::string path_;
   std::int64_t file_ = -1;
 };
+
+// A partner checkpoint: the writer's code name and its frame count around the solver's own
+// datasets (written by `write_state(StateWriter&)`). Returns the checksum.
+template <typename WriteState>
+std::string write_checkpoint(const std::string& path, const std::string& code,
+                             std::uint64_t frames_written, WriteState&& write_state) {
+  StateWriter file(path);
+  file.attribute("code", code);
+  file.attribute("frames_written", static_cast<std::int64_t>(frames_written));
+  write_state(file);
+  return file.commit();
+}
 
 // One field of a frame: `components` are the SoA arrays (1 for a scalar, the dimension for a
 // vector), each with one value per point.
