@@ -38,8 +38,10 @@ const HistoryEntry<D>* find_history(const std::vector<HistoryEntry<D>>& entries,
 // conserved to round-off although each particle computes only its own force.
 template <int D>
 struct ContactResult {
-  Vec<D> force;
-  Spin<D> torque;
+  Vec<D> force;       // on particle i
+  Spin<D> torque;     // on particle i
+  Vec<D> tangential;  // the tangential part of `force`, for the partner's torque
+  Spin<D> rolling;    // the rolling-resistance part of `torque`
 };
 
 template <int D>
@@ -67,17 +69,17 @@ ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared
     } else if (overlap <= 0.0) {
       b = a;
     }
-    if (b <= a) return {Vec<D>::Zero(), Spin<D>::Zero()};
+    if (b <= a) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
     const double spring = law.normal_stiffness * (overlap * (b - a) + rate * 0.5 * (b * b - a * a));
     const double root_mass = std::sqrt(reduced_mass);
     const double dashpot = damping.normal_factor * root_mass * rate * (b - a);
     f_n = (spring + dashpot) / verlet_step;
   } else {
-    if (overlap <= 0.0) return {Vec<D>::Zero(), Spin<D>::Zero()};
+    if (overlap <= 0.0) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
     // Eq. 30 with the signed normal velocity (the paper's |v_n| would push on approach too).
     f_n = law.normal_stiffness * overlap - damping.normal_factor * std::sqrt(reduced_mass) * v_n;
   }
-  ContactResult<D> r{f_n * n, Spin<D>::Zero()};
+  ContactResult<D> r{f_n * n, Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
   if (spring != nullptr) {
     const Vec<D> v_t = v_rel - v_n * n;
     Vec<D>& xi = spring->xi;
@@ -97,12 +99,15 @@ ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared
       xi = -(f_t + eta_t * v_t) / law.tangential_stiffness;
     }
     r.force += f_t;
+    r.tangential = f_t;
     if (rotation) r.torque = moment<D>(-arm * n, f_t);  // Eq. 33
   }
   if (rotation && law.rolling_friction > 0.0) {
     const double spin = w_rel.norm();
-    if (spin > 0.0)
-      r.torque -= (law.rolling_friction * rolling_radius * std::abs(f_n) / spin) * w_rel;
+    if (spin > 0.0) {
+      r.rolling = -(law.rolling_friction * rolling_radius * std::abs(f_n) / spin) * w_rel;
+      r.torque += r.rolling;
+    }
   }
   return r;
 }
@@ -192,6 +197,62 @@ void DemSolver<D>::compute_forces(double h) {
   const bool rotation = settings_.rotation;
   const double t = time_;
 
+  // Pass 1: each pair once, by its lower index, into its own slot. The owner keeps the
+  // tangential spring. Pass 2: every particle sums the slots of its pairs, lower partners
+  // first, in index order, so the sums do not depend on when the list was built.
+  const std::size_t pairs = list_.size();
+  pair_force_.resize(pairs);
+  pair_torque_i_.resize(pairs);
+  pair_torque_j_.resize(pairs);
+  pair_active_.assign(pairs, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& next = next_history_[i];
+    next.clear();
+    if (!contacts) continue;
+    const auto& old = history_[i];
+    const Vec<D> xi_pos = p_.position[i];
+    const double ri = p_.radius[i];
+    for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+      const std::size_t j = list_[k];
+      const Vec<D> d = xi_pos - p_.position[j];
+      const double reach = ri + p_.radius[j];
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= (reach + skin) * (reach + skin)) continue;
+      const double dist = std::sqrt(dist2);
+      if (dist == 0.0) continue;  // coincident centres: no normal direction (refused at setup)
+      const Vec<D> nrm = d / dist;
+      const double mi = p_.mass[i], mj = p_.mass[j];
+      const double reduced = mi * mj / (mi + mj);
+      const double overlap = reach - dist;
+      // The contact point is the middle of the overlap: the two lever arms add up to the
+      // distance of the centres, so friction conserves angular momentum exactly.
+      const double dent = std::max(0.0, overlap);
+      const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
+      Vec<D> v_rel = vel[i] - vel[j];
+      Spin<D> w_rel = Spin<D>::Zero();
+      if (rotation) {
+        v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
+        w_rel = spin[i] - spin[j];
+      }
+      HistoryEntry<D>* spring = nullptr;
+      if (overlap > 0.0 && law.friction > 0.0) {
+        const auto* previous = find_history(old, p_.id[j]);
+        next.push_back(previous ? *previous : HistoryEntry<D>{p_.id[j], Vec<D>::Zero()});
+        spring = &next.back();
+      }
+      const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, reduced, v_rel, arm_i,
+                                      w_rel, ri * p_.radius[j] / reach, spring, h, verlet_h);
+      pair_force_[k] = r.force;
+      pair_torque_i_[k] = r.torque;
+      // The partner: the negated force, and the moment of the negated tangential force about
+      // its own centre (lever arm_j along +n), with the opposite rolling torque.
+      pair_torque_j_[k] =
+          rotation ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling) : Spin<D>::Zero();
+      pair_active_[k] = 1;
+    }
+  }
+
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec<D> f = p_.mass[i] * g;
@@ -202,47 +263,22 @@ void DemSolver<D>::compute_forces(double h) {
           settings_.buoyancy->surface_height - (p_.position[i].dot(up) - p_.radius[i]);
       f -= settings_.buoyancy->fluid_density * immersed_volume(p_.radius[i], depth) * g;
     }
-    auto& next = next_history_[i];
-    next.clear();
     if (contacts) {
+      for (std::size_t r = reverse_start_[i]; r < reverse_start_[i + 1]; ++r) {
+        const std::size_t k = reverse_slot_[r];
+        if (!pair_active_[k]) continue;
+        f -= pair_force_[k];
+        torque += pair_torque_j_[k];
+      }
+      for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+        if (!pair_active_[k]) continue;
+        f += pair_force_[k];
+        torque += pair_torque_i_[k];
+      }
+      auto& next = next_history_[i];
       const auto& old = history_[i];
       const Vec<D> xi_pos = p_.position[i];
       const double ri = p_.radius[i];
-      auto with_spring = [&](std::uint64_t key) -> HistoryEntry<D>* {
-        if (law.friction <= 0.0) return nullptr;
-        const auto* previous = find_history(old, key);
-        next.push_back(previous ? *previous : HistoryEntry<D>{key, Vec<D>::Zero()});
-        return &next.back();
-      };
-      for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
-        const std::size_t j = list_[k];
-        const Vec<D> d = xi_pos - p_.position[j];
-        const double reach = ri + p_.radius[j];
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= (reach + skin) * (reach + skin)) continue;
-        const double dist = std::sqrt(dist2);
-        if (dist == 0.0) continue;  // coincident centres: no normal direction (refused at setup)
-        const Vec<D> nrm = d / dist;
-        const double mi = p_.mass[i], mj = p_.mass[j];
-        const double reduced = mi * mj / (mi + mj);
-        const double overlap = reach - dist;
-        // The contact point is the middle of the overlap: the two lever arms add up to the
-        // distance of the centres, so friction conserves angular momentum exactly.
-        const double dent = std::max(0.0, overlap);
-        const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
-        Vec<D> v_rel = vel[i] - vel[j];
-        Spin<D> w_rel = Spin<D>::Zero();
-        if (rotation) {
-          v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
-          w_rel = spin[i] - spin[j];
-        }
-        const auto r =
-            contact_force<D>(law, damping, rotation, nrm, overlap, reduced, v_rel, arm_i, w_rel,
-                             ri * p_.radius[j] / reach,
-                             overlap > 0.0 ? with_spring(p_.id[j]) : nullptr, h, verlet_h);
-        f += r.force;
-        torque += r.torque;
-      }
       std::uint64_t wall_index = 0;
       auto wall = [&](const WallContact<D>& c) {
         const double arm = ri - 0.5 * std::max(0.0, c.overlap);
@@ -252,9 +288,15 @@ void DemSolver<D>::compute_forces(double h) {
           v_rel -= spin_cross<D>(arm * spin[i], c.normal);
           w_rel = spin[i];
         }
-        const auto r = contact_force<D>(
-            law, damping, rotation, c.normal, c.overlap, p_.mass[i], v_rel, arm, w_rel, ri,
-            c.overlap > 0.0 ? with_spring(kWallKey | wall_index) : nullptr, h, verlet_h);
+        HistoryEntry<D>* spring = nullptr;
+        if (c.overlap > 0.0 && law.friction > 0.0) {
+          const std::uint64_t key = kWallKey | wall_index;
+          const auto* previous = find_history(old, key);
+          next.push_back(previous ? *previous : HistoryEntry<D>{key, Vec<D>::Zero()});
+          spring = &next.back();
+        }
+        const auto r = contact_force<D>(law, damping, rotation, c.normal, c.overlap, p_.mass[i],
+                                        v_rel, arm, w_rel, ri, spring, h, verlet_h);
         f += r.force;
         torque += r.torque;
       };
@@ -300,7 +342,7 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
     auto& mine = partners[i];
     grid_.for_each_near(p_.position[i], [&](int j) {
       const std::size_t other = static_cast<std::size_t>(j);
-      if (other == i) return;
+      if (other <= i) return;  // half list: each pair once, held by its lower index
       const double reach = p_.radius[i] + p_.radius[other] + skin;
       if ((p_.position[i] - p_.position[other]).squaredNorm() < reach * reach)
         mine.push_back(other);
@@ -313,6 +355,14 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
   for (std::size_t i = 0; i < n; ++i)
     std::copy(partners[i].begin(), partners[i].end(),
               list_.begin() + static_cast<long>(list_start_[i]));
+  // Reverse index: for each particle the slots of the pairs in which it is the higher index,
+  // in increasing order of the lower one.
+  reverse_start_.assign(n + 1, 0);
+  for (const std::size_t j : list_) ++reverse_start_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) reverse_start_[i + 1] += reverse_start_[i];
+  reverse_slot_.resize(list_.size());
+  std::vector<std::size_t> fill(reverse_start_.begin(), reverse_start_.end() - 1);
+  for (std::size_t k = 0; k < list_.size(); ++k) reverse_slot_[fill[list_[k]]++] = k;
   ++list_builds_;
 }
 
@@ -459,11 +509,9 @@ EnergySummary DemSolver<D>::energy() const {
         e.elastic += 0.5 * law.normal_stiffness * c.overlap * c.overlap;
       }
     }
-    // Each tangential spring is held by both partners; count half of each particle's copy.
-    for (const auto& h : history_[i]) {
-      const double share = (h.partner & kWallKey) ? 1.0 : 0.5;
-      e.elastic += share * 0.5 * law.tangential_stiffness * h.xi.squaredNorm();
-    }
+    // Each tangential spring is held once (by the lower index, or by the particle at a wall).
+    for (const auto& h : history_[i])
+      e.elastic += 0.5 * law.tangential_stiffness * h.xi.squaredNorm();
   }
   return e;
 }

@@ -143,11 +143,10 @@ TEST(DemSolver, ContactHistoryIsKeptByPartnerId) {
   s.rotation = false;
   DemSolver<2> solver(s, std::move(p), {});
   solver.advance(10 * solver.stable_dt(), 10);
+  // The pair is evaluated once, by its lower index, which holds the spring.
   ASSERT_EQ(solver.history()[0].size(), 1u);
   EXPECT_EQ(solver.history()[0][0].partner, 9u);
-  EXPECT_EQ(solver.history()[1][0].partner, 5u);
-  // Mirror copies: each partner holds the negated spring.
-  EXPECT_EQ((solver.history()[0][0].xi + solver.history()[1][0].xi).norm(), 0.0);
+  EXPECT_EQ(solver.history()[1].size(), 0u);
   EXPECT_GT(solver.history()[0][0].xi.norm(), 0.0);
 }
 

@@ -115,8 +115,12 @@ class DemSolver {
   ParticleStore<D> p_;
   WallSet<D> walls_;
   CellGrid<D> grid_;
-  std::vector<std::size_t> list_start_, list_;  // Verlet list (CSR)
-  std::vector<Vec<D>> list_reference_;          // positions when it was built
+  std::vector<std::size_t> list_start_, list_;             // Verlet half list (CSR): partners j > i
+  std::vector<std::size_t> reverse_start_, reverse_slot_;  // slots where a particle is j
+  std::vector<Vec<D>> pair_force_;                         // per slot: force on i (j gets minus it)
+  std::vector<Spin<D>> pair_torque_i_, pair_torque_j_;
+  std::vector<std::uint8_t> pair_active_;
+  std::vector<Vec<D>> list_reference_;  // positions when it was built
   double list_skin_ = 0.0;
   std::uint64_t list_builds_ = 0;
   std::vector<std::vector<HistoryEntry<D>>> history_, next_history_;
