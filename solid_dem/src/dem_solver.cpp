@@ -162,10 +162,10 @@ void DemSolver<D>::compute_forces(double h) {
   // look that much further.
   double skin = 0.0;
   if (contacts && settings_.integrator == Integrator::VelocityVerlet && h > 0.0) {
-    double v_max = 0.0;
-    for (const auto& v : p_.velocity) v_max = std::max(v_max, v.norm());
-    for (const auto& box : walls_.boxes) v_max = std::max(v_max, box.velocity.norm());
-    skin = v_max * h;
+    double v2_max = 0.0;  // squared: no root per particle
+    for (const auto& v : p_.velocity) v2_max = std::max(v2_max, v.squaredNorm());
+    for (const auto& box : walls_.boxes) v2_max = std::max(v2_max, box.velocity.squaredNorm());
+    skin = std::sqrt(v2_max) * h;
   }
   if (contacts) update_neighbour_list(skin);
   seconds_.neighbours += since(t0);
