@@ -16,6 +16,61 @@
 
 using namespace cosim::dem;
 
+// The elastic-gas energy check of issue 4 at full size: e = 1, no friction, no gravity, no
+// rotation, the lattice beads flying with their random velocities; prints the largest relative
+// change of total energy over `steps` steps at `steps_per_contact`.
+template <int D>
+int run_elastic(int nx, int ny, int nz, int steps, int threads, double steps_per_contact) {
+  omp_set_num_threads(threads);
+  const double d = 2.7e-3, s = 1.5 * d;
+  ParticleStore<D> p;
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  const int depth = D == 3 ? nz : 1;
+  for (int k = 0; k < depth; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        Vec<D> x, v;
+        x(0) = (i + 0.5) * s;
+        x(1) = (j + 0.5) * s;
+        if constexpr (D == 3) x(2) = (k + 0.5) * s;
+        for (int a = 0; a < D; ++a) v(a) = u(random);
+        p.add(p.size(), x, v, d, 2500);
+      }
+  WallSet<D> walls;
+  Vec<D> hi;
+  hi(0) = nx * s;
+  hi(1) = ny * s;
+  if constexpr (D == 3) hi(2) = nz * s;
+  for (int a = 0; a < D; ++a) {
+    Vec<D> e = Vec<D>::Zero();
+    e(a) = 1;
+    walls.planes.push_back({"min", Vec<D>::Zero(), e});
+    walls.planes.push_back({"max", hi, -e});
+  }
+  DemSettings<D> settings;
+  ContactLaw law;
+  law.normal_stiffness = 1000.0;
+  law.restitution = 1.0;
+  settings.contact = law;
+  settings.rotation = false;
+  settings.steps_per_contact = steps_per_contact;
+  DemSolver<D> solver(settings, std::move(p), walls);
+  const double e0 = solver.energy().total();
+  const double h = solver.stable_dt();
+  double worst = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; k += 1000) {
+    solver.advance(1000 * h, 1000);
+    worst = std::max(worst, std::abs(solver.energy().total() - e0) / e0);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("elastic gas %dD, %zu beads, %d steps at %g steps per contact: largest relative energy "
+              "change %.3e (%.1f s)\n",
+              D, solver.particles().size(), steps, steps_per_contact, worst, wall);
+  return 0;
+}
+
 template <int D>
 int run(int nx, int ny, int nz, int settle, int steps, int threads, const std::string& csv) {
   omp_set_num_threads(threads);
@@ -101,6 +156,10 @@ int main(int argc, char** argv) {
   CLI::App app{"DEM settling benchmark (shared with LIGGGHTS/LAMMPS)"};
   int nx = 25, ny = 25, nz = 16, dim = 3, threads = 1, settle = 10000, steps = 2000;
   std::string csv;
+  bool elastic = false;
+  double steps_per_contact = 20;
+  app.add_flag("--elastic", elastic, "elastic-gas energy check instead of the settling timing");
+  app.add_option("--steps-per-contact", steps_per_contact, "with --elastic");
   app.add_option("--nx", nx);
   app.add_option("--ny", ny);
   app.add_option("--nz", nz);
@@ -110,6 +169,10 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "timed steps");
   app.add_option("--csv", csv, "append a result row to this CSV");
   CLI11_PARSE(app, argc, argv);
+  if (elastic) {
+    return dim == 2 ? run_elastic<2>(nx, ny, nz, steps, threads, steps_per_contact)
+                    : run_elastic<3>(nx, ny, nz, steps, threads, steps_per_contact);
+  }
   return dim == 2 ? run<2>(nx, ny, nz, settle, steps, threads, csv)
                   : run<3>(nx, ny, nz, settle, steps, threads, csv);
 }
