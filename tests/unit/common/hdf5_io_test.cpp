@@ -44,6 +44,25 @@ TEST(StateFile, RoundTripAndChecksum) {
   fs::remove_all(dir);
 }
 
+TEST(StateFile, CheckpointOfAnotherCodeIsRefused) {
+  const auto dir = fresh_dir("code");
+  const std::string path = (dir / "solid.h5").string();
+  const std::string checksum = write_checkpoint(path, "dem", 3, [](StateWriter& file) {
+    file.put("x", std::vector<double>{1.0});
+  });
+  StateReader file(path, checksum);
+  EXPECT_NO_THROW(file.require_code("dem"));
+  EXPECT_EQ(file.integer("frames_written"), 3);
+  try {
+    file.require_code("isph");
+    FAIL();
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("was written by 'dem', not by isph"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(StateFile, UncommittedWriterLeavesNothing) {
   const auto dir = fresh_dir("abandon");
   {
