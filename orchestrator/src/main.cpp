@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app.add_option("--stop-at-step", stop_at_step,
                  "stop once this many steps are complete, after writing a checkpoint");
   auto* output = app.add_option("--output", "run folder (overrides output.directory)");
+  app.add_flag("--overwrite", options.overwrite,
+               "replace the output of a previous run in the run folder");
   app.add_flag("--scene-reference", reference, "print the scene reference (Markdown) and exit");
   app.add_flag_callback("--version", [] {
     std::cout << "cosim " << COSIM_VERSION << '\n';

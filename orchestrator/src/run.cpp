@@ -198,6 +198,14 @@ class Coupler {
                               manifest.coupling.path + "'");
       }
     }
+    // Checkpoints after this one belong to the part of the run that is being redone.
+    for (const auto& entry : fs::directory_iterator(checkpoints_dir_)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.is_directory() && name.rfind("step_", 0) == 0 &&
+          std::stoull(name.substr(5)) > manifest.step) {
+        fs::remove_all(entry.path());
+      }
+    }
     solids_ = data.solids;
     forces_ = data.forces;
     fluid_dt_ = data.fluid_max_dt;
@@ -614,6 +622,19 @@ int run_unguarded(const RunOptions& options) {
     run_dir =
         options.output_directory.value_or(scene->root()["output"]["directory"].as<std::string>());
     if (run_dir.empty()) run_dir = "runs/" + fs::path(scene_path).stem().string();
+    // A previous run's output is never mixed with a new one, nor silently deleted.
+    if (fs::exists(run_dir + "/checkpoints/latest.yaml") || fs::exists(run_dir + "/metrics.csv")) {
+      if (!options.overwrite) {
+        spdlog::error(
+            "run folder '{}' holds a previous run: resume it with --restart {}/checkpoints/"
+            "latest.yaml, choose another folder with --output, or replace it with --overwrite",
+            run_dir, run_dir);
+        return kRunBadScene;
+      }
+      for (const char* old : {"frames", "checkpoints", "metrics.csv", "cosim.log"}) {
+        fs::remove_all(fs::path(run_dir) / old);
+      }
+    }
     fs::create_directories(run_dir);
     // The run keeps its own copy: a restart must see the scene the run started with.
     if (fs::absolute(scene_path) != fs::absolute(run_dir + "/scene.yaml")) {

@@ -29,6 +29,8 @@ set(CASES
   integration_isph_fluid_only
   fault_isph_ppe_not_converging
   fault_isph_region_outside_tank
+  restart_from_an_older_checkpoint
+  scene_refuses_to_mix_runs
   scene_cli_refuses_bad_scene)
 foreach(case ${CASES})
   string(REGEX REPLACE "^([a-z]+)_(.*)$" "\\1.\\2" test_name ${case})

@@ -428,6 +428,34 @@ def fault_isph_region_outside_tank(bindir):
     run.cleanup()
 
 
+def restart_from_an_older_checkpoint(bindir):
+    """Resuming from a checkpoint that is not the newest: the later checkpoints (the part of
+    the run being redone) are dropped, and the run ends with a valid latest.yaml."""
+    run = Run(bindir, "mock_pair_serial.yaml")
+    run()
+    run.expect_exit(0)
+    folders = sorted(f for f in os.listdir(os.path.join(run.run_dir, "checkpoints")) if f.startswith("step_"))
+    check(len(folders) == 3, "expected three kept checkpoints, found %s" % folders)
+    older = os.path.join(run.run_dir, "checkpoints", folders[0], "manifest.yaml")
+    run(restart=older)
+    run.expect_exit(0)
+    m = expect_readable_checkpoint(run)
+    check(m["step"] == 200, "latest checkpoint at step %s" % m["step"])
+    run.cleanup()
+
+
+def scene_refuses_to_mix_runs(bindir):
+    run = Run(bindir, "solid_only.yaml")
+    run()
+    run.expect_exit(0)
+    run()
+    run.expect_exit(2)
+    run.expect_log("holds a previous run", "--overwrite")
+    run("--overwrite")
+    run.expect_exit(0)
+    run.cleanup()
+
+
 # ---- scene ----------------------------------------------------------------------------------
 
 def scene_cli_refuses_bad_scene(bindir):

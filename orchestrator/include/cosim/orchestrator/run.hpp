@@ -14,7 +14,7 @@ namespace cosim::orchestrator {
 enum RunExit : int {
   kRunDone = 0,
   kRunFailed = 1,         // unexpected error (I/O, internal)
-  kRunBadScene = 2,       // the scene was refused; no process was started
+  kRunBadScene = 2,       // the scene (or its run folder) was refused; no process was started
   kRunPartnerFault = 3,   // a partner died, hung, refused or reported an error
   kRunBadCheckpoint = 4,  // the restart manifest or a checkpoint file was refused
   kRunInterrupted = 130,  // SIGINT/SIGTERM: stopped after a final checkpoint
@@ -26,6 +26,7 @@ struct RunOptions {
   std::optional<std::uint64_t>
       stop_at_step;  // stop (with a checkpoint) once this many steps are done
   std::optional<std::string> output_directory;  // overrides output.directory
+  bool overwrite = false;  // replace the output of a previous run in the run folder
 };
 
 // The schema of a whole scene with the built-in fluid and solid sections.
