@@ -92,10 +92,9 @@ class SessionD : public protocol::PartnerSession {
 
   v1::RestoreReply restore(const v1::RestoreRequest& request) override {
     try {
-      io::StateReader file(request.path(), request.checksum());
-      file.require_code("dem");
-      solver_.read_state(file);
-      frames_->resume(static_cast<std::uint64_t>(file.integer("frames_written")));
+      frames_->resume(
+          io::read_checkpoint(request.path(), request.checksum(), "dem",
+                              [&](const io::StateReader& file) { solver_.read_state(file); }));
     } catch (const std::runtime_error& e) {  // IoError or the solver's own refusal
       throw PartnerFailure(v1::Error::CODE_IO, e.what());
     }

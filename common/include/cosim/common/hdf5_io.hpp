@@ -80,6 +80,17 @@ std::string write_checkpoint(const std::string& path, const std::string& code,
   return file.commit();
 }
 
+// Opens a partner checkpoint (checksum and writer code checked), hands it to
+// `read_state(const StateReader&)` and returns the frame count it recorded.
+template <typename ReadState>
+std::uint64_t read_checkpoint(const std::string& path, const std::string& checksum,
+                              const std::string& code, ReadState&& read_state) {
+  StateReader file(path, checksum);
+  file.require_code(code);
+  read_state(file);
+  return static_cast<std::uint64_t>(file.integer("frames_written"));
+}
+
 // One field of a frame: `components` are the SoA arrays (1 for a scalar, the dimension for a
 // vector), each with one value per point.
 struct FrameField {
