@@ -42,12 +42,7 @@ int run_elastic(int nx, int ny, int nz, int steps, int threads, double steps_per
   hi(0) = nx * s;
   hi(1) = ny * s;
   if constexpr (D == 3) hi(2) = nz * s;
-  for (int a = 0; a < D; ++a) {
-    Vec<D> e = Vec<D>::Zero();
-    e(a) = 1;
-    walls.planes.push_back({"min", Vec<D>::Zero(), e});
-    walls.planes.push_back({"max", hi, -e});
-  }
+  walls.add_tank(Vec<D>::Zero(), hi);
   DemSettings<D> settings;
   ContactLaw law;
   law.normal_stiffness = 1000.0;
@@ -64,10 +59,12 @@ int run_elastic(int nx, int ny, int nz, int steps, int threads, double steps_per
     solver.advance(1000 * h, 1000);
     worst = std::max(worst, std::abs(solver.energy().total() - e0) / e0);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("elastic gas %dD, %zu beads, %d steps at %g steps per contact: largest relative energy "
-              "change %.3e (%.1f s)\n",
-              D, solver.particles().size(), steps, steps_per_contact, worst, wall);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "elastic gas %dD, %zu beads, %d steps at %g steps per contact: largest relative energy "
+      "change %.3e (%.1f s)\n",
+      D, solver.particles().size(), steps, steps_per_contact, worst, wall);
   return 0;
 }
 
@@ -103,12 +100,7 @@ int run(int nx, int ny, int nz, int settle, int steps, int threads, const std::s
   } else {
     hi(1) = (ny + 4) * s;
   }
-  for (int a = 0; a < D; ++a) {
-    Vec<D> e = Vec<D>::Zero();
-    e(a) = 1;
-    walls.planes.push_back({"min", Vec<D>::Zero(), e});
-    walls.planes.push_back({"max", hi, -e});
-  }
+  walls.add_tank(Vec<D>::Zero(), hi);
   DemSettings<D> settings;
   settings.gravity = Vec<D>::Zero();
   settings.gravity(D - 1) = -9.81;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -288,7 +289,9 @@ void FrameWriter::write(std::uint64_t step, double time, const std::vector<std::
     }
     file.commit();
   }
-  grids_.push_back(grid_entry(index));
+  std::vector<std::pair<std::string, bool>> layout;
+  for (const auto& field : fields) layout.emplace_back(field.name, field.components.size() > 1);
+  grids_.push_back(grid_entry(index, time, n, layout));
   write_xdmf();
 }
 
@@ -297,7 +300,33 @@ std::string FrameWriter::grid_entry(std::uint64_t index) const {
   StateReader frame(path);
   const double time = frame.number("time");
   const std::size_t n = frame.u64s("ids").size();
-  const std::string file_name = std::filesystem::path(path).filename().string();
+  std::vector<std::pair<std::string, bool>> layout;
+  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t group = H5Gopen2(file, "fields", H5P_DEFAULT);
+  if (group >= 0) {
+    H5G_info_t info;
+    H5Gget_info(group, &info);
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      char name[256];
+      H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
+      hid_t set = H5Dopen2(group, name, H5P_DEFAULT);
+      hid_t space = H5Dget_space(set);
+      const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
+      H5Sclose(space);
+      H5Dclose(set);
+      layout.emplace_back(name, n > 0 && count == 3 * n);
+    }
+    H5Gclose(group);
+  }
+  H5Fclose(file);
+  return grid_entry(index, time, n, layout);
+}
+
+std::string FrameWriter::grid_entry(std::uint64_t index, double time, std::size_t n,
+                                    std::vector<std::pair<std::string, bool>> fields) const {
+  // Sorted by name, as HDF5 lists them: a resumed run rewrites the same entries.
+  std::sort(fields.begin(), fields.end());
+  const std::string file_name = std::filesystem::path(frame_path(index)).filename().string();
   std::ostringstream grid;
   grid.precision(17);
   grid << "      <Grid Name=\"" << series_ << "_" << index << "\" GridType=\"Uniform\">\n"
@@ -313,29 +342,13 @@ std::string FrameWriter::grid_entry(std::uint64_t index) const {
        << "          <DataItem Dimensions=\"" << n
        << "\" NumberType=\"UInt\" Precision=\"8\" Format=\"HDF\">" << file_name
        << ":/ids</DataItem>\n        </Attribute>\n";
-  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  hid_t group = H5Gopen2(file, "fields", H5P_DEFAULT);
-  if (group >= 0) {
-    H5G_info_t info;
-    H5Gget_info(group, &info);
-    for (hsize_t k = 0; k < info.nlinks; ++k) {
-      char name[256];
-      H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
-      hid_t set = H5Dopen2(group, name, H5P_DEFAULT);
-      hid_t space = H5Dget_space(set);
-      const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
-      H5Sclose(space);
-      H5Dclose(set);
-      const bool vector = n > 0 && count == 3 * n;
-      grid << "        <Attribute Name=\"" << name << "\" AttributeType=\""
-           << (vector ? "Vector" : "Scalar") << "\" Center=\"Node\">\n"
-           << "          <DataItem Dimensions=\"" << n << (vector ? " 3" : "")
-           << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name << ":/fields/"
-           << name << "</DataItem>\n        </Attribute>\n";
-    }
-    H5Gclose(group);
+  for (const auto& [name, vector] : fields) {
+    grid << "        <Attribute Name=\"" << name << "\" AttributeType=\""
+         << (vector ? "Vector" : "Scalar") << "\" Center=\"Node\">\n"
+         << "          <DataItem Dimensions=\"" << n << (vector ? " 3" : "")
+         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << file_name << ":/fields/"
+         << name << "</DataItem>\n        </Attribute>\n";
   }
-  H5Fclose(file);
   grid << "      </Grid>\n";
   return grid.str();
 }

@@ -363,7 +363,6 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
   reverse_slot_.resize(list_.size());
   std::vector<std::size_t> fill(reverse_start_.begin(), reverse_start_.end() - 1);
   for (std::size_t k = 0; k < list_.size(); ++k) reverse_slot_[fill[list_[k]]++] = k;
-  ++list_builds_;
 }
 
 template <int D>
@@ -447,35 +446,42 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
 }
 
 template <int D>
-ContactSummary DemSolver<D>::contact_summary() const {
-  ContactSummary s;
-  if (!settings_.contact) return s;
+template <typename PairVisit, typename WallVisit>
+void DemSolver<D>::for_each_overlap(PairVisit&& pair, WallVisit&& wall) const {
   CellGrid<D> grid;
   grid.build(p_.position, 2.0 * max_radius_);
   for (std::size_t i = 0; i < p_.size(); ++i) {
     grid.for_each_near(p_.position[i], [&](int j) {
-      if (static_cast<std::size_t>(j) <= i) return;
-      const double overlap = p_.radius[i] + p_.radius[j] - (p_.position[i] - p_.position[j]).norm();
-      if (overlap > 0) {
-        ++s.particle_contacts;
-        s.max_overlap_ratio =
-            std::max(s.max_overlap_ratio, overlap / (2.0 * std::min(p_.radius[i], p_.radius[j])));
-      }
+      const std::size_t other = static_cast<std::size_t>(j);
+      if (other <= i) return;
+      const double overlap =
+          p_.radius[i] + p_.radius[other] - (p_.position[i] - p_.position[other]).norm();
+      if (overlap > 0) pair(i, other, overlap);
     });
     WallContact<D> c;
     for (const auto& plane : walls_.planes) {
-      if (plane.touch(p_.position[i], p_.radius[i], c)) {
-        ++s.wall_contacts;
-        s.max_overlap_ratio = std::max(s.max_overlap_ratio, c.overlap / (2.0 * p_.radius[i]));
-      }
+      if (plane.touch(p_.position[i], p_.radius[i], c)) wall(i, c.overlap);
     }
     for (const auto& box : walls_.boxes) {
-      if (box.touch(p_.position[i], p_.radius[i], time_, c)) {
-        ++s.wall_contacts;
-        s.max_overlap_ratio = std::max(s.max_overlap_ratio, c.overlap / (2.0 * p_.radius[i]));
-      }
+      if (box.touch(p_.position[i], p_.radius[i], time_, c)) wall(i, c.overlap);
     }
   }
+}
+
+template <int D>
+ContactSummary DemSolver<D>::contact_summary() const {
+  ContactSummary s;
+  if (!settings_.contact) return s;
+  for_each_overlap(
+      [&](std::size_t i, std::size_t j, double overlap) {
+        ++s.particle_contacts;
+        s.max_overlap_ratio =
+            std::max(s.max_overlap_ratio, overlap / (2.0 * std::min(p_.radius[i], p_.radius[j])));
+      },
+      [&](std::size_t i, double overlap) {
+        ++s.wall_contacts;
+        s.max_overlap_ratio = std::max(s.max_overlap_ratio, overlap / (2.0 * p_.radius[i]));
+      });
   return s;
 }
 
@@ -490,28 +496,14 @@ EnergySummary DemSolver<D>::energy() const {
   }
   if (!settings_.contact) return e;
   const ContactLaw& law = *settings_.contact;
-  CellGrid<D> grid;
-  grid.build(p_.position, 2.0 * max_radius_);
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    grid.for_each_near(p_.position[i], [&](int j) {
-      if (static_cast<std::size_t>(j) <= i) return;
-      const double overlap = p_.radius[i] + p_.radius[j] - (p_.position[i] - p_.position[j]).norm();
-      if (overlap > 0) e.elastic += 0.5 * law.normal_stiffness * overlap * overlap;
-    });
-    WallContact<D> c;
-    for (const auto& plane : walls_.planes) {
-      if (plane.touch(p_.position[i], p_.radius[i], c)) {
-        e.elastic += 0.5 * law.normal_stiffness * c.overlap * c.overlap;
-      }
-    }
-    for (const auto& box : walls_.boxes) {
-      if (box.touch(p_.position[i], p_.radius[i], time_, c)) {
-        e.elastic += 0.5 * law.normal_stiffness * c.overlap * c.overlap;
-      }
-    }
-    // Each tangential spring is held once (by the lower index, or by the particle at a wall).
-    for (const auto& h : history_[i])
-      e.elastic += 0.5 * law.tangential_stiffness * h.xi.squaredNorm();
+  const auto spring = [&](double overlap) {
+    e.elastic += 0.5 * law.normal_stiffness * overlap * overlap;
+  };
+  for_each_overlap([&](std::size_t, std::size_t, double overlap) { spring(overlap); },
+                   [&](std::size_t, double overlap) { spring(overlap); });
+  // Each tangential spring is held once (by the lower index, or by the particle at a wall).
+  for (const auto& entries : history_) {
+    for (const auto& h : entries) e.elastic += 0.5 * law.tangential_stiffness * h.xi.squaredNorm();
   }
   return e;
 }

@@ -180,14 +180,7 @@ WallSet<D> walls_from_scene(const scene::Scene& scene) {
   const YAML::Node geometry = scene.root()["geometry"];
   if (!geometry) return walls;
   if (const YAML::Node tank = geometry["tank"]) {
-    const Vec<D> lo = scene::as_vec<D>(tank["min"]), hi = scene::as_vec<D>(tank["max"]);
-    const char* axis = "xyz";
-    for (int a = 0; a < D; ++a) {
-      Vec<D> n = Vec<D>::Zero();
-      n(a) = 1.0;
-      walls.planes.push_back({std::string("tank ") + axis[a] + " min", lo, n});
-      walls.planes.push_back({std::string("tank ") + axis[a] + " max", hi, -n});
-    }
+    walls.add_tank(scene::as_vec<D>(tank["min"]), scene::as_vec<D>(tank["max"]));
   }
   int k = 0;
   for (const auto& plane : geometry["planes"]) {

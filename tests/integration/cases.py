@@ -269,7 +269,8 @@ def fault_interrupted_writes_checkpoint(bindir):
 
 # ---- restart --------------------------------------------------------------------------------
 
-def _restart_bitwise(bindir, scene, stop_at):
+def _straight_and_split(bindir, scene, stop_at):
+    """The same scene run straight through, and stopped after `stop_at` steps then resumed."""
     straight = Run(bindir, scene, "straight")
     straight()
     straight.expect_exit(0)
@@ -280,6 +281,11 @@ def _restart_bitwise(bindir, scene, stop_at):
     split(restart=split.latest_manifest())
     split.expect_exit(0)
     split.expect_log("restored step %d" % stop_at)
+    return straight, split
+
+
+def _restart_bitwise(bindir, scene, stop_at):
+    straight, split = _straight_and_split(bindir, scene, stop_at)
     for role in ("fluid", "solid"):
         a, b = straight.final_state(role), split.final_state(role)
         same_bits(a, b, role + " final checkpoint")
@@ -334,18 +340,7 @@ def restart_refuses_modified_scene(bindir):
 def restart_dem_bitwise(bindir):
     """The real DEM, with friction, rolling resistance and a moving gate: the contact history
     must survive the checkpoint."""
-    _restart_dem(bindir, "dem_column.yaml", 230)
-
-
-def _restart_dem(bindir, scene, stop_at):
-    straight = Run(bindir, scene, "straight")
-    straight()
-    straight.expect_exit(0)
-    split = Run(bindir, scene, "split")
-    split("--stop-at-step", str(stop_at))
-    split.expect_exit(0)
-    split(restart=split.latest_manifest())
-    split.expect_exit(0)
+    straight, split = _straight_and_split(bindir, "dem_column.yaml", 230)
     a, b = straight.final_state("solid"), split.final_state("solid")
     check(len(a["history/partner"]) > 0, "no contact history: the case proves nothing")
     same_bits(a, b, "dem final checkpoint")
@@ -386,14 +381,7 @@ def fault_dem_step_above_limit(bindir):
 def restart_isph_bitwise(bindir):
     """The ISPH fluid: positions, velocities and the pressure (the PPE's warm start) must all
     survive the checkpoint."""
-    straight = Run(bindir, "isph_dam_break_small.yaml", "straight")
-    straight()
-    straight.expect_exit(0)
-    split = Run(bindir, "isph_dam_break_small.yaml", "split")
-    split("--stop-at-step", "37")
-    split.expect_exit(0)
-    split(restart=split.latest_manifest())
-    split.expect_exit(0)
+    straight, split = _straight_and_split(bindir, "isph_dam_break_small.yaml", 37)
     same_bits(straight.final_state("fluid"), split.final_state("fluid"), "isph final checkpoint")
     straight.cleanup()
     split.cleanup()

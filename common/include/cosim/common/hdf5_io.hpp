@@ -115,7 +115,10 @@ class FrameWriter {
 
  private:
   std::string frame_path(std::uint64_t index) const;
-  std::string grid_entry(std::uint64_t index) const;  // reads the frame file back
+  std::string grid_entry(std::uint64_t index) const;  // from the frame file (resume)
+  // XDMF grid of a frame: its fields as (name, is a vector).
+  std::string grid_entry(std::uint64_t index, double time, std::size_t n,
+                         std::vector<std::pair<std::string, bool>> fields) const;
   void write_xdmf() const;
 
   std::string directory_;

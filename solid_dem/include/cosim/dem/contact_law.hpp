@@ -20,15 +20,8 @@ struct ContactLaw {
     const double l = std::log(restitution);
     return -l / std::sqrt(M_PI * M_PI + l * l);
   }
-  // eta_n (kg/s) for reduced mass m_eff (kg).
-  double normal_damping(double reduced_mass) const {
-    return 2.0 * damping_ratio() * std::sqrt(reduced_mass * normal_stiffness);
-  }
-  double tangential_damping(double reduced_mass) const {
-    return 2.0 * damping_ratio() * std::sqrt(reduced_mass * tangential_stiffness);
-  }
-  // The same, with the logarithm and roots that do not depend on the pair done once: the
-  // contact loop calls these for every contact of every step.
+  // eta = factor * sqrt(m_eff) (kg/s) for reduced mass m_eff: the logarithm and the roots that
+  // do not depend on the pair are done once, not for every contact of every step.
   struct Prepared {
     double normal_factor;      // 2 zeta sqrt(k_n)
     double tangential_factor;  // 2 zeta sqrt(k_t)

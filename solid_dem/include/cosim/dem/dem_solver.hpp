@@ -110,6 +110,9 @@ class DemSolver {
   void kick(double h);
   void drift(double h);
   void check_finite() const;
+  // Calls pair(i, j, overlap) for touching pairs (i < j) and wall(i, overlap) for wall contacts.
+  template <typename PairVisit, typename WallVisit>
+  void for_each_overlap(PairVisit&& pair, WallVisit&& wall) const;
 
   DemSettings<D> settings_;
   ParticleStore<D> p_;
@@ -122,7 +125,6 @@ class DemSolver {
   std::vector<std::uint8_t> pair_active_;
   std::vector<Vec<D>> list_reference_;  // positions when it was built
   double list_skin_ = 0.0;
-  std::uint64_t list_builds_ = 0;
   std::vector<std::vector<HistoryEntry<D>>> history_, next_history_;
   std::vector<Vec<D>> predicted_velocity_;  // scratch of compute_forces
   std::vector<Spin<D>> predicted_spin_;

@@ -66,6 +66,17 @@ struct WallSet {
   std::vector<PlaneWall<D>> planes;
   std::vector<BoxWall<D>> boxes;
   std::size_t size() const { return planes.size() + boxes.size(); }
+
+  // The 2 D walls of a closed tank [lo, hi], normals pointing inwards.
+  void add_tank(const Vec<D>& lo, const Vec<D>& hi) {
+    const char* axis = "xyz";
+    for (int a = 0; a < D; ++a) {
+      Vec<D> n = Vec<D>::Zero();
+      n(a) = 1.0;
+      planes.push_back({std::string("tank ") + axis[a] + " min", lo, n});
+      planes.push_back({std::string("tank ") + axis[a] + " max", hi, -n});
+    }
+  }
 };
 
 }  // namespace cosim::dem
