@@ -221,6 +221,14 @@ Key scene_schema(Key fluid_section, Key solid_section) {
         if (!node["fluid"] && !node["solid"]) {
           errors.add(node.Mark(), "", "the scene has neither a 'fluid' nor a 'solid' section");
         }
+        const YAML::Node fluid = node["fluid"], solid = node["solid"];
+        if (!fluid || !solid || !fluid.IsMap() || !solid.IsMap()) return;
+        const YAML::Node interaction = fluid["interaction"];
+        if (interaction && interaction.IsMap() && interaction["buoyancy"] &&
+            interaction["buoyancy"].as<std::string>() != "none" && solid["buoyancy"]) {
+          errors.add(solid["buoyancy"].Mark(), "solid.buoyancy",
+                     "counts buoyancy twice: fluid.interaction.buoyancy already gives it");
+        }
       });
 }
 

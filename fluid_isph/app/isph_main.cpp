@@ -17,17 +17,44 @@ namespace {
 namespace v1 = ::cosim::v1;
 using protocol::PartnerFailure;
 
-void refuse_solids(const v1::SolidState& solids) {
-  if (solids.ids_size() > 0) {
-    throw PartnerFailure(v1::Error::CODE_BAD_SCENE,
-                         "isph does not yet compute porosity and drag from solids; run the fluid "
-                         "alone or with solids that need no fluid forces");
+template <int D>
+SolidSample<D> sample_of(const v1::SolidState& state) {
+  SolidSample<D> sample;
+  const int n = state.ids_size();
+  sample.id.assign(state.ids().begin(), state.ids().end());
+  sample.diameter.assign(state.diameter().begin(), state.diameter().end());
+  sample.density.assign(state.density().begin(), state.density().end());
+  if (sample.density.size() != static_cast<std::size_t>(n)) sample.density.assign(n, 0.0);
+  for (int k = 0; k < n; ++k) {
+    Vec<D> x, v;
+    x(0) = state.x(k);
+    x(1) = state.y(k);
+    v(0) = state.vx(k);
+    v(1) = state.vy(k);
+    if constexpr (D == 3) {
+      x(2) = state.z(k);
+      v(2) = state.vz(k);
+    }
+    sample.position.push_back(x);
+    sample.velocity.push_back(v);
   }
+  return sample;
 }
 
-v1::SolidForces no_forces(const v1::SolidState& solids) {
+// The fluid force on each solid, in the order of the solid state it answers.
+template <int D>
+v1::SolidForces forces_of(const v1::SolidState& solids, const IsphSolver<D>& solver) {
   v1::SolidForces forces;
-  forces.set_dimension(solids.dimension());
+  forces.set_dimension(D);
+  forces.mutable_ids()->Assign(solids.ids().begin(), solids.ids().end());
+  const auto& f = solver.exchange().force;
+  for (int k = 0; k < solids.ids_size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    const bool known = i < f.size();
+    forces.add_fx(known ? f[i](0) : 0.0);
+    forces.add_fy(known ? f[i](1) : 0.0);
+    if constexpr (D == 3) forces.add_fz(known ? f[i](2) : 0.0);
+  }
   return forces;
 }
 
@@ -39,20 +66,21 @@ class SessionD : public protocol::PartnerSession {
   v1::InitReply init(const v1::InitRequest& request) override {
     const std::string& output_dir = request.output_dir();
     const v1::SolidState& solids = request.solids();
-    refuse_solids(solids);
+    take_solids(solids);
+    if (solver_.couples_solids()) solver_.refresh_exchange();
     output_dir_ = output_dir;
     frames_.emplace(output_dir, "fluid", D);
     write_frame(0);
     v1::InitReply reply;
     reply.set_max_stable_dt(solver_.stable_dt());
     reply.set_particle_count(solver_.particles().fluid_count);
-    *reply.mutable_forces() = no_forces(solids);
+    *reply.mutable_forces() = forces_of<D>(solids, solver_);
     for (const auto& term : solver_.active_terms()) reply.add_active_terms(term);
     return reply;
   }
 
   v1::AdvanceReply advance(const v1::AdvanceRequest& request) override {
-    refuse_solids(request.solids());
+    take_solids(request.solids());
     const auto start = std::chrono::steady_clock::now();
     const IsphPhaseSeconds before = solver_.phase_seconds();
     try {
@@ -65,7 +93,7 @@ class SessionD : public protocol::PartnerSession {
     reply.set_step(request.step());
     reply.set_time(request.time() + request.dt());
     reply.set_max_stable_dt(solver_.stable_dt());
-    *reply.mutable_forces() = no_forces(request.solids());
+    *reply.mutable_forces() = forces_of<D>(request.solids(), solver_);
     const IsphStepStats& st = solver_.last_stats();
     const IsphPhaseSeconds& after = solver_.phase_seconds();
     auto stat = [&](const char* name, double value) { protocol::add_stat(reply, name, value); };
@@ -106,6 +134,14 @@ class SessionD : public protocol::PartnerSession {
   }
 
  private:
+  void take_solids(const v1::SolidState& solids) {
+    try {
+      solver_.set_solids(sample_of<D>(solids));
+    } catch (const IsphError& e) {
+      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
+    }
+  }
+
   // On a numerical failure the state is kept for inspection rather than lost.
   std::string dump(std::uint64_t step) {
     const std::string path = output_dir_ + "/failure_fluid_step_" + std::to_string(step) + ".h5";
@@ -179,7 +215,7 @@ int main() {
   identity.role = cosim::v1::ROLE_FLUID;
   identity.code_name = "isph";
   identity.code_version = "0.1.0";
-  identity.capabilities = {"checkpoint", "moving-walls", "porous-zones"};
+  identity.capabilities = {"checkpoint", "moving-walls", "porous-zones", "solid-coupling"};
   cosim::protocol::SessionPartner partner(cosim::isph::make_session);
   return cosim::protocol::serve_partner(identity, partner);
 }

@@ -38,6 +38,8 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
       walls_(std::move(walls)),
       kernel_(s_.kernel, s_.smoothing_ratio * s_.spacing),
       ppe_(s_.solver, s_.solver_tolerance, s_.solver_max_iterations) {
+  if (s_.interaction)
+    interaction_.emplace(*s_.interaction, kernel_, s_.density, s_.viscosity, s_.gravity);
   eddy_viscosity_.assign(p_.size(), 0.0);
   // Each dummy mirrors the pressure of its nearest wall particle (the geometry is rigid, so the
   // pairing is fixed).
@@ -68,6 +70,16 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
   if (s_.viscous) terms.push_back("viscosity (Eq. 15)");
   if (s_.smagorinsky) terms.push_back("sub-particle-scale turbulence (Smagorinsky)");
   if (!s_.porous_zones.empty()) terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
+  if (interaction_) {
+    const auto& in = interaction_->settings();
+    terms.push_back("porosity from the solids (Eqs. 21-25, eps >= " +
+                    std::to_string(in.porosity_min) + ")");
+    if (in.drag) terms.push_back("drag on the solids and its reaction: " + drag_law_name(*in.drag));
+    if (in.buoyancy)
+      terms.push_back(std::string("buoyancy on the solids: ") +
+                      (*in.buoyancy == BuoyancyModel::Archimedes ? "archimedes (Eq. 26)"
+                                                                 : "-V_s grad p"));
+  }
   if (!walls_.empty()) terms.push_back("moving walls");
   if (s_.shifting > 0)
     terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
@@ -146,37 +158,106 @@ void IsphSolver<D>::find_neighbours() {
 
 template <int D>
 void IsphSolver<D>::update_porosity() {
-  if (s_.porous_zones.empty()) return;  // clear fluid: eps = 1 everywhere, nothing to compute
+  if (!porous()) return;  // clear fluid: eps = 1 everywhere, nothing to compute
   const std::size_t n = p_.size();
-  if (nbr_start_.size() != n + 1) {
-    for (std::size_t i = 0; i < n; ++i) p_.porosity[i] = zone_porosity(p_.position[i]);
+  std::vector<double> value(n);
+  for (std::size_t i = 0; i < n; ++i) value[i] = zone_porosity(p_.position[i]);
+  if (nbr_start_.size() != n + 1) {  // before the first neighbour search
+    p_.porosity = value;
     return;
   }
-  // Kernel-smoothed zone porosity, so that eps and the coefficients of Eqs. 7-10 vary over a
-  // few kernel widths instead of jumping at the zone face: one pass leaves a transition of two
-  // particle spacings, where clear-water particles entering the zone go unstable at fine
-  // resolution; `porosity_smoothing` passes widen it.
-  std::vector<double> value(n), next(n);
-  for (std::size_t i = 0; i < n; ++i) value[i] = zone_porosity(p_.position[i]);
-  for (int pass = 0; pass < s_.porosity_smoothing; ++pass) {
+  if (interaction_ && interaction_->solids().size() > 0) {
+    // The part of each kernel outside the tank, from the boundary lattice (volume m / rho_bar).
+    std::vector<double> outside(p_.fluid_count, 0.0);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p_.is_dummy(i)) {
-        next[i] = value[i];
-        continue;
-      }
-      double num = kernel_.w(0.0) * value[i];
-      double den = kernel_.w(0.0);
+    for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+      double share = 0.0;
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        num += nbr_w_[k] * value[nbr_[k]];
-        den += nbr_w_[k];
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        if (!p_.is_fluid(j)) share += p_.mass[j] / (p_.porosity[j] * s_.density) * nbr_w_[k];
       }
-      next[i] = num / den;
+      outside[i] = share;
     }
-    std::swap(value, next);
+    const auto fraction = interaction_->solid_fraction(p_, outside);
+    const double eps_min = interaction_->settings().porosity_min;
+    porosity_rate_.assign(n, 0.0);
+    for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+      const double eps = value[i] - fraction.value[i];
+      value[i] = std::clamp(eps, eps_min, 1.0);  // Eq. 21
+      porosity_rate_[i] = eps > eps_min && eps < 1.0 ? -fraction.rate[i] : 0.0;
+    }
+  }
+  raw_porosity_.assign(value.begin(), value.begin() + static_cast<long>(p_.fluid_count));
+  // The porosity is kernel-smoothed (`porosity_smoothing` passes) with the weights of the
+  // density sum: fluid masses are set from the unsmoothed porosity at t0 (Eq. 25), so the first
+  // pass makes the target density eps rho equal to the particles' kernel density on the
+  // initial lattice. Unsmoothed, one bead next to a fluid particle moves eps there by about 0.1
+  // at dx = d, and a porous zone's face is a jump: the relaxation term of Eq. 20 would read
+  // either as compression.
+  for (int pass = 0; pass < s_.porosity_smoothing; ++pass) {
+    smooth(value);
+    if (!porosity_rate_.empty()) smooth(porosity_rate_);
   }
   for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.porosity[i] = value[i];
   for (std::size_t i = p_.fluid_count; i < n; ++i) p_.porosity[i] = zone_porosity(p_.position[i]);
+}
+
+template <int D>
+void IsphSolver<D>::smooth(std::vector<double>& value) const {
+  std::vector<double> next(value.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    if (p_.is_dummy(i)) {
+      next[i] = value[i];
+      continue;
+    }
+    double num = kernel_.w(0.0) * value[i];
+    double den = kernel_.w(0.0);
+    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+      num += nbr_w_[k] * value[nbr_[k]];
+      den += nbr_w_[k];
+    }
+    next[i] = num / den;
+  }
+  value.swap(next);
+}
+
+template <int D>
+void IsphSolver<D>::update_exchange() {
+  if (!interaction_ || interaction_->solids().size() == 0) {
+    reaction_.clear();
+    return;
+  }
+  std::vector<double> volume(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) volume[i] = p_.mass[i] / kernel_density_[i];
+  exchange_ = interaction_->exchange(p_, volume, grid_, reaction_);
+}
+
+template <int D>
+void IsphSolver<D>::set_solids(SolidSample<D> solids) {
+  if (!interaction_) {
+    if (solids.size() == 0) return;
+    throw IsphError("the scene has solids but no fluid.interaction: name the drag and buoyancy "
+                    "(each may be 'none') so the fluid knows how they act on each other");
+  }
+  interaction_->set_solids(std::move(solids));
+  if (masses_set_) return;
+  // Eq. 25: the fluid mass is constant, and the fluid inside the initial bed starts at its
+  // reference density eps rho.
+  find_neighbours();
+  update_porosity();
+  for (std::size_t i = 0; i < p_.fluid_count; ++i)
+    p_.mass[i] = s_.density * raw_porosity_[i] * s_.lattice_volume;
+  masses_set_ = true;
+}
+
+template <int D>
+const SolidExchange<D>& IsphSolver<D>::refresh_exchange() {
+  find_neighbours();
+  update_porosity();
+  update_density_and_surface();
+  update_exchange();
+  return exchange_;
 }
 
 template <int D>
@@ -242,13 +323,16 @@ void IsphSolver<D>::predict(double dt) {
       eddy_viscosity_[i] = cs_dx * cs_dx * std::sqrt(2.0 * (strain.array() * strain.array()).sum());
     }
   }
-  const bool porous = !s_.porous_zones.empty();
+  const bool porous_medium = porous();
+  const bool reaction = !reaction_.empty();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     const double eps = p_.porosity[i];
-    const double cr = porous ? inertia_coefficient(eps) : 1.0;
+    const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
     const double rho_i = kernel_density_[i];
     Vec<D> rate = s_.gravity / cr;  // (eps / C_r) g / eps
+    // Eq. 11 through the solids: the reaction of their drag and buoyancy, per unit fluid mass.
+    if (reaction) rate += (eps / cr) * reaction_[i] / p_.mass[i];
     if (s_.viscous || s_.smagorinsky) {
       Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
@@ -264,7 +348,7 @@ void IsphSolver<D>::predict(double dt) {
       rate += (eps / cr) * nu_e * lap;
     }
     Vec<D> v = p_.velocity[i] + dt * rate;
-    if (porous && eps < 1.0) {
+    if (!s_.porous_zones.empty() && eps < 1.0) {
       // Eqs. 9-10, implicit: the drag of a dense medium is far stiffer than the flow.
       const double d50 = std::max(zone_d50(p_.position[i]), 1e-12);
       const double one_minus = 1.0 - eps;
@@ -282,7 +366,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
   auto t0 = Clock::now();
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
   const double rho0 = s_.density;
-  const bool porous = !s_.porous_zones.empty();
+  const bool porous_medium = porous();
   const std::size_t n = p_.size();
   std::vector<long> unknown(n, -1);
   long count = 0;
@@ -320,8 +404,11 @@ void IsphSolver<D>::solve_pressure(double dt) {
       if (unknown[j] >= 0) entries.emplace_back(row, unknown[j], c);  // else p_j = 0
     }
     divergence /= rho_i;
+    // Continuity of the unified equation, d eps/dt + div v_bar = 0: where solids move, the
+    // projection makes room for them instead of leaving it to the relaxation term.
+    if (!porosity_rate_.empty() && i < p_.fluid_count) divergence += porosity_rate_[i];
     entries.emplace_back(row, row, diagonal);
-    const double cr = porous ? inertia_coefficient(eps) : 1.0;
+    const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
     // Eq. 20
     const double source =
         cr / eps *
@@ -361,7 +448,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
 template <int D>
 void IsphSolver<D>::correct(double dt) {
   const double rho0 = s_.density;
-  const bool porous = !s_.porous_zones.empty();
+  const bool porous_medium = porous();
   double max_speed = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : max_speed)
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {
@@ -392,7 +479,7 @@ void IsphSolver<D>::correct(double dt) {
       }
       grad *= rho_i;
     }
-    const double cr = porous ? inertia_coefficient(eps) : 1.0;
+    const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
     p_.velocity[i] = predicted_[i] - dt * (eps / cr) * grad / (eps * rho0);  // Eq. 6: rho_bar
     max_speed = std::max(max_speed, p_.velocity[i].norm() / eps);
   }
@@ -519,10 +606,11 @@ double IsphSolver<D>::stable_dt() const {
   for (double nu_t : eddy_viscosity_)
     nu_max = std::max(nu_max, (s_.viscous ? s_.viscosity : 0.0) + nu_t);
   double eps_min = 1.0;
-  for (const auto& z : s_.porous_zones) eps_min = std::min(eps_min, z.porosity);
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) eps_min = std::min(eps_min, p_.porosity[i]);
   if (nu_max > 0) dt = std::min(dt, 0.125 * h * h * eps_min / nu_max);
   const double g = s_.gravity.norm();
   if (g > 0) dt = std::min(dt, 0.25 * std::sqrt(h / g));
+  if (interaction_) dt = std::min(dt, interaction_->stable_dt());
   return dt;
 }
 
@@ -532,6 +620,7 @@ void IsphSolver<D>::step(double dt) {
   auto t0 = Clock::now();
   update_porosity();
   update_density_and_surface();
+  update_exchange();
   predict(dt);
   seconds_.other += since(t0);
   solve_pressure(dt);
@@ -577,6 +666,7 @@ void IsphSolver<D>::write_state(io::StateWriter& file) const {
   file.put("position", flatten<D>(p_.position), D);
   file.put("velocity", flatten<D>(p_.velocity), D);
   file.put("pressure", p_.pressure);
+  file.put("mass", p_.mass);
   file.put("eddy_viscosity", eddy_viscosity_);
 }
 
@@ -592,8 +682,10 @@ void IsphSolver<D>::read_state(const io::StateReader& file) {
   unflatten<D>(file.doubles("position"), p_.position, "position", file.path());
   unflatten<D>(file.doubles("velocity"), p_.velocity, "velocity", file.path());
   p_.pressure = file.doubles("pressure");
+  p_.mass = file.doubles("mass");
   eddy_viscosity_ = file.doubles("eddy_viscosity");
-  if (p_.pressure.size() != p_.size() || eddy_viscosity_.size() != p_.size()) {
+  if (p_.pressure.size() != p_.size() || p_.mass.size() != p_.size() ||
+      eddy_viscosity_.size() != p_.size()) {
     throw IsphError("checkpoint '" + file.path() + "': pressure has the wrong size");
   }
   // Porosity and density follow from the positions; recompute them as a step would.

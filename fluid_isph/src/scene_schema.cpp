@@ -122,6 +122,38 @@ scene::Key fluid_section_schema() {
                                       "nonlinear resistance constant (Eq. 10)"),
                               })
                      .meaning("Akbari's porous resistance constants."));
+  keys.push_back(
+      Key::section(
+          "interaction",
+          {
+              Key::choice("drag", {"akbari", "ergun_wen_yu", "blended", "none"})
+                  .required()
+                  .meaning("drag on the solids and its reaction on the fluid: akbari (Eq. 38, "
+                           "the resistance constants above; no viscous drag as eps -> 1), "
+                           "ergun_wen_yu (Eqs. 34-36, Schiller-Naumann C_d, switched at eps = "
+                           "0.8), blended (the same two, blended smoothly across 0.8)"),
+              Key::choice("buoyancy", {"archimedes", "pressure_gradient", "none"})
+                  .required()
+                  .meaning("archimedes: Eq. 26, rho_f V_s g scaled by the wetted part of the "
+                           "kernel; pressure_gradient: -V_s grad p (zero above the free "
+                           "surface by itself). Leave solid.buoyancy out then."),
+              Key::number("porosity_min")
+                  .above(0)
+                  .at_most(0.9)
+                  .fallback("0.3")
+                  .meaning("eps is clamped to [porosity_min, 1] (Eqs. 21, 23)"),
+              Key::number("slab_depth")
+                  .unit("m")
+                  .at_least(0)
+                  .fallback("0")
+                  .meaning("2D only: depth of the slab each bead stands for; its volume "
+                           "fraction in the plane is V_s / depth (docs/coupling.md); 0: the "
+                           "bead's diameter"),
+          })
+          .meaning("Fluid-solid interaction of the overlap model, computed by the fluid: "
+                   "porosity from the solids (Eqs. 21-25), drag and buoyancy on each solid "
+                   "with the exact reaction on the fluid. Required when the scene has "
+                   "solids; omit it for a fluid-only scene."));
   return Key::section("fluid", std::move(keys))
       .meaning("The fluid partner. Omit the section and no fluid process starts.");
 }

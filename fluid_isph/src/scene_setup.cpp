@@ -88,6 +88,19 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
     lattice_sum += kernel.w(r.norm());
   }
   const double cell = std::pow(dx, D) / (lattice_sum * std::pow(dx, D));
+  s.lattice_volume = cell;
+  if (const YAML::Node in = fluid["interaction"]) {
+    InteractionSettings interaction;
+    if (const auto drag = in["drag"].as<std::string>(); drag != "none")
+      interaction.drag = drag_law_from_name(drag);
+    if (const auto b = in["buoyancy"].as<std::string>(); b != "none")
+      interaction.buoyancy = buoyancy_from_name(b);
+    interaction.porosity_min = in["porosity_min"].as<double>();
+    interaction.slab_depth = in["slab_depth"].as<double>();
+    interaction.alpha_c = s.resistance.alpha_c;
+    interaction.beta_c = s.resistance.beta_c;
+    s.interaction = interaction;
+  }
   auto zone_eps = [&](const Vec<D>& x) {
     for (const auto& z : s.porous_zones) {
       if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.porosity;
@@ -123,8 +136,11 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
       throw IsphError(scene.location(region, key) + "the fluid region reaches outside the tank");
     }
     for (const auto& x : lattice<D>(rlo, rhi, dx)) {
-      if (gate && (x.array() > gate->first.array() - 0.5 * dx).all() &&
-          (x.array() < gate->second.array() + 0.5 * dx).all()) {
+      // A particle closer than dx/2 to the gate overlaps it (to round-off: a region may end
+      // exactly at the gate face).
+      const double clearance = 0.5 * dx * (1.0 - 1e-9);
+      if (gate && (x.array() > gate->first.array() - clearance).all() &&
+          (x.array() < gate->second.array() + clearance).all()) {
         throw IsphError(scene.location(region, key) + "the fluid region overlaps the gate at " +
                         to_string<D>(x));
       }

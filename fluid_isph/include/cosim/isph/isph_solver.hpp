@@ -16,6 +16,7 @@
 #include "cosim/isph/fluid_particles.hpp"
 #include "cosim/isph/kernel.hpp"
 #include "cosim/isph/pressure_poisson_solver.hpp"
+#include "cosim/isph/solid_interaction.hpp"
 
 namespace cosim::io {
 class StateWriter;
@@ -73,6 +74,10 @@ struct IsphSettings {
   std::vector<PorousZone<D>> porous_zones;  // none: clear fluid, porosity code not run
   PorousResistance resistance;
   int porosity_smoothing = 1;  // kernel-smoothing passes of the zone porosity
+  // The overlap model's fluid-solid interaction; none: the fluid ignores solids (and refuses
+  // them).
+  std::optional<InteractionSettings> interaction;
+  double lattice_volume = 0.0;  // m^3 (m^2 in 2D): volume per fluid particle of the initial lattice
   Vec<D> tank_lo = Vec<D>::Zero(), tank_hi = Vec<D>::Zero();  // the fluid domain (tank walls)
   Vec<D> domain_lo = Vec<D>::Zero(),
          domain_hi = Vec<D>::Zero();  // a fluid particle outside stops the run
@@ -114,12 +119,27 @@ class IsphSolver {
   const IsphPhaseSeconds& phase_seconds() const { return seconds_; }
   std::vector<std::string> active_terms() const;
 
+  // The solids at the start of the next step (porosity, drag and buoyancy are computed from
+  // them). The first call also sets the fluid masses from the porosity at t0 (Eq. 25: m
+  // constant), so that the fluid inside a bed starts at its reference density.
+  void set_solids(SolidSample<D> solids);
+  // Fluid force on each solid at the current state (the Init reply of the parallel scheme).
+  const SolidExchange<D>& refresh_exchange();
+  // Force on each solid from the last step, in the order of the solids given, and the reaction
+  // that was applied to each fluid particle (N, per unit depth in 2D).
+  const SolidExchange<D>& exchange() const { return exchange_; }
+  const std::vector<Vec<D>>& reaction_on_fluid() const { return reaction_; }
+  bool couples_solids() const { return interaction_.has_value(); }
+
   void write_state(io::StateWriter& file) const;
   void read_state(const io::StateReader& file);
 
  private:
   void find_neighbours();
   void update_porosity();
+  void update_exchange();
+  void smooth(std::vector<double>& value) const;  // one kernel-smoothing pass
+  bool porous() const { return !s_.porous_zones.empty() || interaction_.has_value(); }
   void update_density_and_surface();
   void predict(double dt);
   void solve_pressure(double dt);
@@ -136,6 +156,12 @@ class IsphSolver {
   Kernel<D> kernel_;
   CellGrid<D> grid_;
   PressurePoissonSolver ppe_;
+  std::optional<SolidInteraction<D>> interaction_;
+  bool masses_set_ = false;
+  SolidExchange<D> exchange_;
+  std::vector<Vec<D>> reaction_;  // N per fluid particle (per unit depth in 2D)
+  std::vector<double> raw_porosity_;  // eps of each fluid particle before smoothing
+  std::vector<double> porosity_rate_;  // d eps / dt at each particle's position (1/s); from solids
   // Neighbour lists (CSR), rebuilt every step: pair k of particle i is j = nbr_[k], with
   // r_ij = x_i - x_j, W_ij and F_ij = dW/dr / r (so grad_i W_ij = F_ij r_ij).
   std::vector<std::size_t> nbr_start_;

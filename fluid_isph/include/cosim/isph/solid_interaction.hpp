@@ -1,0 +1,148 @@
+// The fluid side of the overlap model (paper section 2.3-2.4, DESIGN.md s. 4): porosity of the
+// fluid from the solids (Eqs. 21-22), porosity, fluid velocity and pressure gradient at each
+// solid (Eq. 23), the fluid force on each solid (drag Eqs. 34-38, buoyancy Eq. 26 or -V_s grad p)
+// and the exact reaction of that force on the fluid particles.
+//
+// Exact action and reaction of the drag: every solid quantity is a normalized kernel
+// interpolation of fluid particles j with weights w_kj = V_j W_kj / S_k (S_k = sum_j V_j W_kj),
+// and the fluid particle j receives -F_d,k w_kj. The weights of each solid sum to one, so the
+// drags on fluid plus solids sum to zero to round-off.
+//
+// Buoyancy has no reaction here: Akbari's equation (Eq. 6) already carries it. Multiplied by a
+// particle's mass m = eps rho V (V its bulk volume), Eq. 6 gives it the weight m g / eps = eps
+// rho V g + (1 - eps) rho V g and the full pressure force -V grad p: the second weight term is
+// exactly the reaction of the buoyancy (1 - eps) V rho g on the solids in V, so that a resting
+// bed under still water has the hydrostatic grad p = rho g. Adding the reaction once more would
+// raise the pressure in a bed by the solids' volume fraction.
+//
+// In 2D every bead is a sphere in a slab as deep as its diameter (or `slab_depth`): its volume
+// fraction in the plane is V_s / depth, which is already the 3D porosity of that slab (a
+// hexagonal monolayer of touching spheres: eps = 1 - pi / (3 sqrt 3) = 0.395), and the fluid,
+// whose particles carry mass per unit depth, receives -F_k / depth.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cosim/common/cell_grid.hpp"
+#include "cosim/isph/fluid_particles.hpp"
+#include "cosim/isph/kernel.hpp"
+
+namespace cosim::isph {
+
+enum class DragLaw {
+  Akbari,      // Eq. 37 with Eq. 11, i.e. Eq. 38 (alpha_c, beta_c of the resistance)
+  ErgunWenYu,  // Eqs. 34-36 with Schiller-Naumann C_d, switched at eps = 0.8
+  Blended,     // Eqs. 35 and 36 blended smoothly across eps = 0.8 (Huilin and Gidaspow 2003)
+};
+enum class BuoyancyModel {
+  Archimedes,        // Eq. 26: -rho_f V_s g, scaled by the wetted fraction of the kernel
+  PressureGradient,  // -V_s grad p: vanishes above the free surface by itself
+};
+
+DragLaw drag_law_from_name(const std::string& name);
+BuoyancyModel buoyancy_from_name(const std::string& name);
+std::string drag_law_name(DragLaw law);
+
+// Schiller-Naumann drag coefficient of a sphere at particle Reynolds number re.
+double schiller_naumann(double re);
+
+// The drag law as F_d = K v_r: returns K (kg/s) for one sphere of diameter d (m) and volume
+// V_s (m^3) at porosity eps, relative speed |v_r| (m/s), fluid density rho (kg/m^3) and dynamic
+// viscosity mu (Pa s).
+struct DragInputs {
+  double porosity;
+  double diameter;
+  double volume;
+  double relative_speed;
+  double density;
+  double dynamic_viscosity;
+  double alpha_c = 200.0;  // Akbari's constants (Eqs. 9-10)
+  double beta_c = 1.1;
+};
+double drag_factor(DragLaw law, const DragInputs& in);
+
+// Terminal settling speed (m/s) of a lone sphere under `law` at porosity eps: the speed where
+// the drag balances (rho_s - rho_f) V_s g. Solved by bisection; the analytic reference of the
+// settling tests.
+double terminal_speed(DragLaw law, double porosity, double diameter, double solid_density,
+                      double fluid_density, double kinematic_viscosity, double gravity,
+                      double alpha_c = 200.0, double beta_c = 1.1);
+
+struct InteractionSettings {
+  std::optional<DragLaw> drag;             // none: no drag term
+  std::optional<BuoyancyModel> buoyancy;  // none: no buoyancy term
+  double porosity_min = 0.3;               // eps is clamped to [porosity_min, 1]
+  double slab_depth = 0.0;                 // 2D: m; 0 uses each bead's diameter
+  double alpha_c = 200.0, beta_c = 1.1;    // Akbari's constants for the akbari law
+};
+
+// The solids as the fluid sees them (from the protocol's SolidState).
+template <int D>
+struct SolidSample {
+  std::vector<std::uint64_t> id;
+  std::vector<Vec<D>> position;  // m
+  std::vector<Vec<D>> velocity;  // m/s
+  std::vector<double> diameter;  // m
+  std::vector<double> density;   // kg/m^3
+  std::size_t size() const { return id.size(); }
+};
+
+// What the exchange computed at each solid, for output and the tests.
+template <int D>
+struct SolidExchange {
+  std::vector<Vec<D>> force;            // N on each solid (drag + buoyancy)
+  std::vector<Vec<D>> drag;             // N, the drag part
+  std::vector<double> porosity;         // eps_s (Eq. 23)
+  std::vector<double> wetted_fraction;  // S_k / (kernel part inside the tank), in [0, 1]
+  std::vector<Vec<D>> fluid_velocity;   // m/s, interstitial, interpolated at the solid
+};
+
+template <int D>
+class SolidInteraction {
+ public:
+  SolidInteraction(InteractionSettings settings, const Kernel<D>& kernel, double fluid_density,
+                   double kinematic_viscosity, Vec<D> gravity);
+
+  void set_solids(SolidSample<D> solids);
+  const SolidSample<D>& solids() const { return solids_; }
+  const InteractionSettings& settings() const { return s_; }
+
+  // Solid volume (m^3, per unit depth in 2D) each sphere contributes to the porosity sums.
+  double porosity_volume(std::size_t k) const;
+  // Sphere volume over the depth that the fluid's forces refer to (1 in 3D).
+  double force_depth(std::size_t k) const;
+
+  // Eqs. 21-22: 1 - eps at each particle from the solids, with the kernel normalized over the
+  // part of its support inside the tank (1 minus the boundary particles' share), and its rate
+  // d(1 - eps)/dt at the fixed point (1/s) from the solids' velocities: the source of the
+  // continuity equation d eps/dt + div v_bar = 0. Fluid particles only, boundary particles get 0.
+  struct Fraction {
+    std::vector<double> value, rate;
+  };
+  Fraction solid_fraction(const FluidParticles<D>& particles,
+                          const std::vector<double>& boundary_share) const;
+
+  // Eq. 23 and the forces: returns the exchange at each solid and adds the reaction on each fluid
+  // particle to `fluid_force` (N per unit depth in 2D, sized to the fluid count). `volume` holds
+  // m_j / rho_bar_j of every particle; `grid` is the cell grid of all SPH particles.
+  SolidExchange<D> exchange(const FluidParticles<D>& particles, const std::vector<double>& volume,
+                            const CellGrid<D>& grid, std::vector<Vec<D>>& fluid_force) const;
+
+  // Largest explicit step (s) for the drag relaxation of the solids of the last exchange and of
+  // the fluid particles that receive its reaction.
+  double stable_dt() const { return stable_dt_; }
+
+ private:
+  InteractionSettings s_;
+  Kernel<D> kernel_;
+  double rho_, nu_;
+  Vec<D> gravity_;
+  SolidSample<D> solids_;
+  CellGrid<D> solid_grid_;
+  mutable double stable_dt_;
+};
+
+}  // namespace cosim::isph

@@ -1,0 +1,269 @@
+#include "cosim/isph/solid_interaction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace cosim::isph {
+
+DragLaw drag_law_from_name(const std::string& name) {
+  if (name == "akbari") return DragLaw::Akbari;
+  if (name == "ergun_wen_yu") return DragLaw::ErgunWenYu;
+  if (name == "blended") return DragLaw::Blended;
+  throw std::invalid_argument("unknown drag law '" + name + "'");
+}
+
+BuoyancyModel buoyancy_from_name(const std::string& name) {
+  if (name == "archimedes") return BuoyancyModel::Archimedes;
+  if (name == "pressure_gradient") return BuoyancyModel::PressureGradient;
+  throw std::invalid_argument("unknown buoyancy model '" + name + "'");
+}
+
+std::string drag_law_name(DragLaw law) {
+  switch (law) {
+    case DragLaw::Akbari:
+      return "akbari";
+    case DragLaw::ErgunWenYu:
+      return "ergun_wen_yu";
+    case DragLaw::Blended:
+      return "blended";
+  }
+  return "?";
+}
+
+double schiller_naumann(double re) {
+  if (re >= 1000.0) return 0.44;
+  return 24.0 / std::max(re, 1e-12) * (1.0 + 0.15 * std::pow(re, 0.687));
+}
+
+namespace {
+
+// F = K v_r with K = beta V_s / (1 - eps); the (1 - eps) of beta cancels, so K stays finite at
+// eps -> 1.
+double ergun_factor(const DragInputs& in) {  // Eq. 35
+  const double eps = in.porosity;
+  return (150.0 * in.dynamic_viscosity * (1.0 - eps) / (eps * in.diameter * in.diameter) +
+          1.75 * in.density * in.relative_speed / in.diameter) *
+         in.volume;
+}
+
+double wen_yu_factor(const DragInputs& in) {  // Eq. 36, the paper's exponent -2.7
+  const double eps = in.porosity;
+  const double re = eps * in.density * in.diameter * in.relative_speed / in.dynamic_viscosity;
+  // C_d |v_r| written as 24 mu / (eps rho d) (1 + 0.15 Re^0.687) below Re = 1000, which stays
+  // finite at v_r = 0.
+  const double cd_speed =
+      re < 1000.0 ? 24.0 * in.dynamic_viscosity / (eps * in.density * in.diameter) *
+                        (1.0 + 0.15 * std::pow(re, 0.687))
+                  : 0.44 * in.relative_speed;
+  return 0.75 * cd_speed * in.density * std::pow(eps, -2.7) * in.volume / in.diameter;
+}
+
+}  // namespace
+
+double drag_factor(DragLaw law, const DragInputs& in) {
+  const double eps = in.porosity;
+  switch (law) {
+    case DragLaw::Akbari:  // Eq. 38
+      return (in.alpha_c * in.dynamic_viscosity * (1.0 - eps) / (eps * in.diameter * in.diameter) +
+              in.beta_c * in.density * in.relative_speed / in.diameter) *
+             in.volume;
+    case DragLaw::ErgunWenYu:
+      return eps <= 0.8 ? ergun_factor(in) : wen_yu_factor(in);
+    case DragLaw::Blended: {
+      const double phi = std::atan(150.0 * 1.75 * (eps - 0.8)) / std::numbers::pi + 0.5;
+      return (1.0 - phi) * ergun_factor(in) + phi * wen_yu_factor(in);
+    }
+  }
+  return 0.0;
+}
+
+double terminal_speed(DragLaw law, double porosity, double diameter, double solid_density,
+                      double fluid_density, double kinematic_viscosity, double gravity,
+                      double alpha_c, double beta_c) {
+  const double volume = std::numbers::pi * diameter * diameter * diameter / 6.0;
+  const double weight = (solid_density - fluid_density) * volume * gravity;
+  auto excess = [&](double speed) {
+    const DragInputs in{porosity, diameter,
+                        volume,   speed,
+                        fluid_density, fluid_density * kinematic_viscosity,
+                        alpha_c,  beta_c};
+    return drag_factor(law, in) * speed - weight;
+  };
+  double lo = 0.0, hi = 1.0;
+  while (excess(hi) < 0.0 && hi < 1e6) hi *= 2.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (excess(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+template <int D>
+SolidInteraction<D>::SolidInteraction(InteractionSettings settings, const Kernel<D>& kernel,
+                                      double fluid_density, double kinematic_viscosity,
+                                      Vec<D> gravity)
+    : s_(settings),
+      kernel_(kernel),
+      rho_(fluid_density),
+      nu_(kinematic_viscosity),
+      gravity_(std::move(gravity)),
+      stable_dt_(std::numeric_limits<double>::infinity()) {}
+
+template <int D>
+void SolidInteraction<D>::set_solids(SolidSample<D> solids) {
+  solids_ = std::move(solids);
+  if (solids_.size() > 0) solid_grid_.build(solids_.position, kernel_.support());
+}
+
+template <int D>
+double SolidInteraction<D>::force_depth(std::size_t k) const {
+  if constexpr (D == 3) return 1.0;
+  return s_.slab_depth > 0 ? s_.slab_depth : solids_.diameter[k];
+}
+
+template <int D>
+double SolidInteraction<D>::porosity_volume(std::size_t k) const {
+  const double d = solids_.diameter[k];
+  return std::numbers::pi * d * d * d / 6.0 / force_depth(k);
+}
+
+template <int D>
+typename SolidInteraction<D>::Fraction SolidInteraction<D>::solid_fraction(
+    const FluidParticles<D>& particles, const std::vector<double>& boundary_share) const {
+  Fraction out{std::vector<double>(particles.size(), 0.0),
+               std::vector<double>(particles.size(), 0.0)};
+  if (solids_.size() == 0) return out;
+  const double support2 = kernel_.support() * kernel_.support();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < particles.fluid_count; ++i) {
+    const Vec<D> xi = particles.position[i];
+    double sum = 0.0, rate = 0.0;
+    solid_grid_.for_each_near(xi, [&](int kk) {
+      const std::size_t k = static_cast<std::size_t>(kk);
+      const Vec<D> r = xi - solids_.position[k];
+      const double r2 = r.squaredNorm();
+      if (r2 >= support2) return;
+      const double dist = std::sqrt(r2);
+      const double v = porosity_volume(k);
+      sum += v * kernel_.w(dist);
+      // d/dt W(x_i - x_k(t)) = -grad W . v_k
+      if (dist > 0) rate -= v * kernel_.dw_dr(dist) / dist * r.dot(solids_.velocity[k]);
+    });
+    // Eq. 22: the integral of W over the support inside the tank.
+    const double inside = std::max(1.0 - boundary_share[i], 0.25);
+    out.value[i] = sum / inside;  // Eq. 21: 1 - eps
+    out.rate[i] = rate / inside;
+  }
+  return out;
+}
+
+template <int D>
+SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particles,
+                                               const std::vector<double>& volume,
+                                               const CellGrid<D>& grid,
+                                               std::vector<Vec<D>>& fluid_force) const {
+  const std::size_t ns = solids_.size();
+  SolidExchange<D> out;
+  out.force.assign(ns, Vec<D>::Zero());
+  out.drag.assign(ns, Vec<D>::Zero());
+  out.porosity.assign(ns, 1.0);
+  out.wetted_fraction.assign(ns, 0.0);
+  out.fluid_velocity.assign(ns, Vec<D>::Zero());
+  std::vector<double> shepard(ns, 0.0), drag_factors(ns, 0.0);
+  const double support2 = kernel_.support() * kernel_.support();
+  const double mu = rho_ * nu_;
+  double solid_rate = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : solid_rate)
+  for (std::size_t k = 0; k < ns; ++k) {
+    const Vec<D> xk = solids_.position[k];
+    double fluid_sum = 0.0, boundary_sum = 0.0, eps_sum = 0.0, p_sum = 0.0, all_sum = 0.0;
+    Vec<D> v_sum = Vec<D>::Zero();
+    Vec<D> grad_sum = Vec<D>::Zero();
+    Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
+    // First pass: kernel sums over fluid and boundary particles.
+    grid.for_each_near(xk, [&](int jj) {
+      const std::size_t j = static_cast<std::size_t>(jj);
+      const Vec<D> r = xk - particles.position[j];
+      const double r2 = r.squaredNorm();
+      if (r2 >= support2) return;
+      const double w = volume[j] * kernel_.w(std::sqrt(r2));
+      all_sum += w;
+      p_sum += w * particles.pressure[j];
+      if (particles.is_fluid(j)) {
+        fluid_sum += w;
+        eps_sum += w * particles.porosity[j];
+        v_sum += w * particles.velocity[j] / particles.porosity[j];  // interstitial
+      } else {
+        boundary_sum += w;
+      }
+    });
+    if (fluid_sum <= 0.0) continue;  // a dry solid: no fluid force
+    shepard[k] = fluid_sum;
+    const double eps = std::clamp(eps_sum / fluid_sum, s_.porosity_min, 1.0);  // Eq. 23
+    const double wet = std::clamp(fluid_sum / std::max(1.0 - boundary_sum, 0.25), 0.0, 1.0);
+    const Vec<D> vf = v_sum / fluid_sum;
+    out.porosity[k] = eps;
+    out.wetted_fraction[k] = wet;
+    out.fluid_velocity[k] = vf;
+    const double d = solids_.diameter[k];
+    const double vs = std::numbers::pi * d * d * d / 6.0;  // sphere volume V_s
+    Vec<D> force = Vec<D>::Zero();
+    if (s_.drag) {
+      const Vec<D> vr = vf - solids_.velocity[k];  // Eq. 11: relative interstitial velocity
+      const DragInputs in{eps, d, vs, vr.norm(), rho_, mu, s_.alpha_c, s_.beta_c};
+      drag_factors[k] = wet * drag_factor(*s_.drag, in);
+      out.drag[k] = drag_factors[k] * vr;
+      force += out.drag[k];
+      if (solids_.density[k] > 0) solid_rate = std::max(solid_rate, drag_factors[k] / (solids_.density[k] * vs));
+    }
+    if (s_.buoyancy == BuoyancyModel::Archimedes) {
+      force -= wet * rho_ * vs * gravity_;  // Eq. 26: the rho_f V_s g part
+    } else if (s_.buoyancy == BuoyancyModel::PressureGradient) {
+      // First-order consistent gradient of the pressure around the solid (exact for a linear
+      // field in a truncated support, e.g. near the free surface).
+      const double p_k = p_sum / all_sum;
+      grid.for_each_near(xk, [&](int jj) {
+        const std::size_t j = static_cast<std::size_t>(jj);
+        const Vec<D> r = xk - particles.position[j];
+        const double dist = r.norm();
+        if (dist * dist >= support2 || dist == 0.0) return;
+        const Vec<D> gw = kernel_.dw_dr(dist) / dist * r;  // grad_k W_kj
+        grad_sum += volume[j] * (particles.pressure[j] - p_k) * gw;
+        moment -= volume[j] * gw * r.transpose();
+      });
+      if (std::abs(moment.determinant()) > 1e-3) force -= vs * (moment.transpose().inverse() * grad_sum);
+    }
+    out.force[k] = force;
+  }
+  // Reaction on the fluid, gathered per fluid particle so that each thread writes only its own.
+  fluid_force.assign(particles.fluid_count, Vec<D>::Zero());
+  double fluid_rate = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : fluid_rate)
+  for (std::size_t j = 0; j < particles.fluid_count; ++j) {
+    const Vec<D> xj = particles.position[j];
+    Vec<D> f = Vec<D>::Zero();
+    double rate = 0.0;
+    solid_grid_.for_each_near(xj, [&](int kk) {
+      const std::size_t k = static_cast<std::size_t>(kk);
+      if (shepard[k] <= 0.0) return;
+      const double r2 = (xj - solids_.position[k]).squaredNorm();
+      if (r2 >= support2) return;
+      const double weight = volume[j] * kernel_.w(std::sqrt(r2)) / shepard[k];
+      f -= weight * out.drag[k] / force_depth(k);
+      rate += drag_factors[k] * weight * weight / force_depth(k);
+    });
+    fluid_force[j] = f;
+    fluid_rate = std::max(fluid_rate, rate / particles.mass[j]);
+  }
+  const double rate = solid_rate + fluid_rate;
+  stable_dt_ = rate > 0 ? 0.5 / rate : std::numeric_limits<double>::infinity();
+  return out;
+}
+
+template class SolidInteraction<2>;
+template class SolidInteraction<3>;
+
+}  // namespace cosim::isph
