@@ -368,6 +368,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
   const double rho0 = s_.density;
   const bool porous_medium = porous();
   const std::size_t n = p_.size();
+  release_enclosed_groups();
   std::vector<long> unknown(n, -1);
   long count = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -442,6 +443,41 @@ void IsphSolver<D>::solve_pressure(double dt) {
     p_.pressure[d] = p_.pressure[w] > 0.0
                          ? p_.pressure[w] + rho0 * s_.gravity.dot(p_.position[d] - p_.position[w])
                          : 0.0;
+  }
+}
+
+template <int D>
+void IsphSolver<D>::release_enclosed_groups() {
+  // A group of interior particles that touches no p = 0 particle (a drop, a pocket cut off by
+  // the solids) makes the PPE singular: nothing sets its pressure level. Such a group is free
+  // surface as a whole.
+  const std::size_t n = p_.size();
+  std::vector<std::uint8_t> seen(n, 0);
+  std::vector<std::size_t> members, stack;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (seen[start] || p_.is_dummy(start) || p_.free_surface[start]) continue;
+    members.clear();
+    stack.assign(1, start);
+    seen[start] = 1;
+    bool anchored = false;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      members.push_back(i);
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        if (p_.is_dummy(j)) continue;
+        if (p_.free_surface[j]) {
+          anchored = true;
+        } else if (!seen[j]) {
+          seen[j] = 1;
+          stack.push_back(j);
+        }
+      }
+    }
+    if (!anchored) {
+      for (std::size_t i : members) p_.free_surface[i] = 1;
+    }
   }
 }
 

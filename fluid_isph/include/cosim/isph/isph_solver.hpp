@@ -143,6 +143,7 @@ class IsphSolver {
   void update_density_and_surface();
   void predict(double dt);
   void solve_pressure(double dt);
+  void release_enclosed_groups();
   void correct(double dt);
   void keep_out_of_walls();
   void check_state() const;
