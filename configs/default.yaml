@@ -1,1 +1,1 @@
-glass_bead_column_dry.yaml
+glass_bead_dam_break.yaml

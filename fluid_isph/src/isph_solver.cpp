@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <cstdlib>
 
 #include "cosim/common/hdf5_io.hpp"
 
@@ -184,7 +185,7 @@ void IsphSolver<D>::update_porosity() {
     for (std::size_t i = 0; i < p_.fluid_count; ++i) {
       const double eps = value[i] - fraction.value[i];
       value[i] = std::clamp(eps, eps_min, 1.0);  // Eq. 21
-      porosity_rate_[i] = eps > eps_min && eps < 1.0 ? -fraction.rate[i] : 0.0;
+      porosity_rate_[i] = std::getenv("NO_RATE") ? 0.0 : (eps > eps_min && eps < 1.0 ? -fraction.rate[i] : 0.0);
     }
   }
   raw_porosity_.assign(value.begin(), value.begin() + static_cast<long>(p_.fluid_count));
@@ -331,8 +332,11 @@ void IsphSolver<D>::predict(double dt) {
     const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
     const double rho_i = kernel_density_[i];
     Vec<D> rate = s_.gravity / cr;  // (eps / C_r) g / eps
-    // Eq. 11 through the solids: the reaction of their drag and buoyancy, per unit fluid mass.
-    if (reaction) rate += (eps / cr) * reaction_[i] / p_.mass[i];
+    // Eq. 11 through the solids: the reaction of their drag per unit fluid mass, divided by eps
+    // like the pressure and gravity terms of Eq. 6 (docs/coupling.md): then a steady flow
+    // through a bed has the pressure gradient of the two-fluid balance eps grad p = beta v_r,
+    // i.e. Ergun's with the ergun law; taken as printed, Eq. 6 would give eps times that.
+    if (reaction) rate += reaction_[i] / (cr * p_.mass[i]);
     if (s_.viscous || s_.smagorinsky) {
       Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {

@@ -256,7 +256,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
       rate += drag_factors[k] * weight * weight / force_depth(k);
     });
     fluid_force[j] = f;
-    fluid_rate = std::max(fluid_rate, rate / particles.mass[j]);
+    fluid_rate = std::max(fluid_rate, rate / (particles.porosity[j] * particles.mass[j]));
   }
   const double rate = solid_rate + fluid_rate;
   stable_dt_ = rate > 0 ? 0.5 / rate : std::numeric_limits<double>::infinity();
