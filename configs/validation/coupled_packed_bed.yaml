@@ -1,7 +1,8 @@
 # Flow through a packed bed against the Ergun equation, 2D. A square lattice of touching beads
 # (d = 2.7 mm: slab porosity eps = 1 - pi/6 = 0.476) filling the tank's width is moved down
-# at V = 10 mm/s through a viscous liquid (nu = 1e-4 m^2/s) in a closed tank, so the liquid it
-# displaces passes up through it at the superficial relative velocity V (Re_p = 0.27).
+# at V = 10 mm/s through a viscous liquid (nu = 1e-4 m^2/s) in a tank with a free surface
+# above, so the liquid it displaces passes up through it at the superficial relative velocity V
+# (Re_p = 0.27).
 # validation.coupled.PackedBedPressureDrop: the pressure drop across the bed, less the
 # hydrostatic part, within 5 % of Ergun's (drag: ergun_wen_yu). The beads are moved by the test
 # (a kinematic bed); the solid section only places them.
@@ -15,7 +16,7 @@ fluid:
   kinematic_viscosity: 1.0e-4
   particle_spacing: 0.0027
   regions:
-    - {min: [0, 0], max: [0.0324, 0.12]}
+    - {min: [0, 0], max: [0.0324, 0.108]}
   interaction: {drag: ergun_wen_yu, buoyancy: none}
 solid:
   executable: dem

@@ -61,13 +61,23 @@ v1::SolidForces forces_of(const v1::SolidState& solids, const IsphSolver<D>& sol
 template <int D>
 class SessionD : public protocol::PartnerSession {
  public:
-  explicit SessionD(const scene::Scene& scene) : solver_(build_solver<D>(scene)) {}
+  SessionD(const scene::Scene& scene, const v1::SolidState& solids)
+      : solver_(build_solver<D>(scene, sample_of<D>(solids))) {}
 
   v1::InitReply init(const v1::InitRequest& request) override {
     const std::string& output_dir = request.output_dir();
     const v1::SolidState& solids = request.solids();
     take_solids(solids);
-    if (solver_.couples_solids()) solver_.refresh_exchange();
+    std::optional<RelaxationResult> relaxed;
+    if (solver_.couples_solids() && solids.ids_size() > 0) {
+      try {
+        relaxed = solver_.relax_initial_state(200, 0.01);
+      } catch (const IsphError& e) {
+        throw PartnerFailure(v1::Error::CODE_NUMERICAL,
+                             std::string("initial relaxation: ") + e.what());
+      }
+      solver_.refresh_exchange();
+    }
     output_dir_ = output_dir;
     frames_.emplace(output_dir, "fluid", D);
     write_frame(0);
@@ -76,6 +86,11 @@ class SessionD : public protocol::PartnerSession {
     reply.set_particle_count(solver_.particles().fluid_count);
     *reply.mutable_forces() = forces_of<D>(solids, solver_);
     for (const auto& term : solver_.active_terms()) reply.add_active_terms(term);
+    if (relaxed) {
+      reply.add_active_terms("initial particle relaxation around the solids: " +
+                             std::to_string(relaxed->iterations) + " iterations, density error " +
+                             std::to_string(100.0 * relaxed->density_error) + " %");
+    }
     return reply;
   }
 
@@ -198,8 +213,8 @@ std::unique_ptr<protocol::PartnerSession> make_session(const v1::InitRequest& re
     const auto scene = scene::Scene::parse(
         request.scene_yaml(), request.scene_path(),
         scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
-    if (scene.dimension() == 2) return std::make_unique<SessionD<2>>(scene);
-    return std::make_unique<SessionD<3>>(scene);
+    if (scene.dimension() == 2) return std::make_unique<SessionD<2>>(scene, request.solids());
+    return std::make_unique<SessionD<3>>(scene, request.solids());
   } catch (const scene::SceneError& e) {
     throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
   } catch (const IsphError& e) {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <cstdlib>
 
 #include "cosim/common/hdf5_io.hpp"
 
@@ -167,17 +166,17 @@ void IsphSolver<D>::update_porosity() {
     p_.porosity = value;
     return;
   }
-  if (interaction_ && interaction_->solids().size() > 0) {
-    // The part of each kernel outside the tank, from the boundary lattice (volume m / rho_bar).
-    std::vector<double> outside(p_.fluid_count, 0.0);
+  const bool solids = interaction_ && interaction_->solids().size() > 0;
+  if (solids) {
+    // The part of each kernel outside the tank: the boundary lattice's share (volume dx^D).
+    std::vector<double> outside(n, 0.0);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < p_.fluid_count; ++i) {
       double share = 0.0;
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        if (!p_.is_fluid(j)) share += p_.mass[j] / (p_.porosity[j] * s_.density) * nbr_w_[k];
+        if (!p_.is_fluid(static_cast<std::size_t>(nbr_[k]))) share += nbr_w_[k];
       }
-      outside[i] = share;
+      outside[i] = share * s_.lattice_volume;
     }
     const auto fraction = interaction_->solid_fraction(p_, outside);
     const double eps_min = interaction_->settings().porosity_min;
@@ -185,22 +184,45 @@ void IsphSolver<D>::update_porosity() {
     for (std::size_t i = 0; i < p_.fluid_count; ++i) {
       const double eps = value[i] - fraction.value[i];
       value[i] = std::clamp(eps, eps_min, 1.0);  // Eq. 21
-      porosity_rate_[i] = std::getenv("NO_RATE") ? 0.0 : (eps > eps_min && eps < 1.0 ? -fraction.rate[i] : 0.0);
+      if (eps > eps_min && eps < 1.0) porosity_rate_[i] = -fraction.rate[i];
+    }
+    // A wall particle stands for the fluid beside it: it takes the kernel average of its fluid
+    // neighbours' porosity (its own kernel, mostly outside the tank, sees too few solids).
+    for (std::size_t i = p_.fluid_count; i < n; ++i) {
+      if (p_.is_dummy(i)) continue;
+      double num = 0.0, den = 0.0;
+      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        if (!p_.is_fluid(j)) continue;
+        num += nbr_w_[k] * value[j];
+        den += nbr_w_[k];
+      }
+      if (den > 0) value[i] = std::min(value[i], num / den);
+    }
+    for (std::size_t i = p_.fluid_count; i < n; ++i) {
+      if (p_.is_dummy(i) && p_.anchor[i] >= 0) value[i] = value[static_cast<std::size_t>(p_.anchor[i])];
     }
   }
-  raw_porosity_.assign(value.begin(), value.begin() + static_cast<long>(p_.fluid_count));
   // The porosity is kernel-smoothed (`porosity_smoothing` passes) with the weights of the
-  // density sum: fluid masses are set from the unsmoothed porosity at t0 (Eq. 25), so the first
-  // pass makes the target density eps rho equal to the particles' kernel density on the
-  // initial lattice. Unsmoothed, one bead next to a fluid particle moves eps there by about 0.1
-  // at dx = d, and a porous zone's face is a jump: the relaxation term of Eq. 20 would read
-  // either as compression.
+  // density sum, which is what the particles' kernel density can follow: unsmoothed, one bead
+  // next to a fluid particle moves eps there by about 0.1 at dx = d, and a porous zone's face
+  // is a jump; the relaxation term of Eq. 20 would read either as compression.
   for (int pass = 0; pass < s_.porosity_smoothing; ++pass) {
     smooth(value);
     if (!porosity_rate_.empty()) smooth(porosity_rate_);
   }
   for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.porosity[i] = value[i];
-  for (std::size_t i = p_.fluid_count; i < n; ++i) p_.porosity[i] = zone_porosity(p_.position[i]);
+  if (!solids) return;
+  // Boundary particles sit on a full lattice; next to a bed they stand for fluid of porosity
+  // eps, so their mass is eps rho dx^D (their volume stays dx^D) and the density sum of a fluid
+  // particle at the wall sees a bed on both sides. A dummy takes the porosity of its wall
+  // particle.
+  for (std::size_t i = p_.fluid_count; i < n; ++i) {
+    const long anchor = p_.anchor[i];
+    p_.porosity[i] =
+        p_.is_dummy(i) && anchor >= 0 ? value[static_cast<std::size_t>(anchor)] : value[i];
+    p_.mass[i] = s_.density * p_.porosity[i] * s_.lattice_volume;
+  }
 }
 
 template <int D>
@@ -242,14 +264,34 @@ void IsphSolver<D>::set_solids(SolidSample<D> solids) {
                     "(each may be 'none') so the fluid knows how they act on each other");
   }
   interaction_->set_solids(std::move(solids));
-  if (masses_set_) return;
-  // Eq. 25: the fluid mass is constant, and the fluid inside the initial bed starts at its
-  // reference density eps rho.
-  find_neighbours();
-  update_porosity();
-  for (std::size_t i = 0; i < p_.fluid_count; ++i)
-    p_.mass[i] = s_.density * raw_porosity_[i] * s_.lattice_volume;
-  masses_set_ = true;
+}
+
+template <int D>
+RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double tolerance) {
+  // Projection steps with the velocities reset after each: the density-relaxation term of Eq.
+  // 20 moves the particles of a thinned lattice until their kernel density meets eps rho, while
+  // the solids stay where they are. Time does not advance.
+  const double dt = 0.05 * std::sqrt(kernel_.h() / std::max(s_.gravity.norm(), 1e-12));
+  const double time = time_;
+  const std::uint64_t steps = steps_;
+  RelaxationResult result;
+  for (; result.iterations < max_iterations; ++result.iterations) {
+    find_neighbours();
+    update_porosity();
+    update_density_and_surface();
+    result.density_error = stats_.density_error_max;
+    if (result.density_error < tolerance) break;
+    reaction_.clear();
+    predict(dt);
+    solve_pressure(dt);
+    correct(dt);
+    for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.velocity[i].setZero();
+    time_ = time;
+  }
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.pressure[i] = 0.0;
+  steps_ = steps;
+  seconds_ = {};
+  return result;
 }
 
 template <int D>
@@ -371,6 +413,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
   const double rho0 = s_.density;
   const bool porous_medium = porous();
+  const bool volume_form = interaction_.has_value();
   const std::size_t n = p_.size();
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);
@@ -394,21 +437,33 @@ void IsphSolver<D>::solve_pressure(double dt) {
     double diagonal = 0.0;
     auto& entries = rows[static_cast<std::size_t>(row)];
     entries.clear();
+    const double volume_i = p_.mass[i] / rho_i;
     for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
       const std::size_t j = static_cast<std::size_t>(nbr_[k]);
       const Vec<D> grad = nbr_f_[k] * nbr_r_[k];
-      divergence += p_.mass[j] * (predicted_[j] - predicted_[i]).dot(grad);
       const double rho_j = kernel_density_[j];
-      // Eq. 15 with the masses averaged, so the matrix is symmetric (exact for equal masses).
-      const double c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) *
-                       nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+      const double shape = nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+      double c;
+      if (volume_form) {
+        // Where the porosity, and with it the particle volume V = m / rho_bar, varies (a bed
+        // of solids), the sums are weighted by the neighbour's volume V_j, which makes them
+        // exact for a linear field however the particles thin out; otherwise a hydrostatic
+        // pressure is no solution at a bed's edge and the fluid streams through it. The
+        // Laplacian row is multiplied by V_i, so the matrix stays symmetric.
+        const double volume_j = p_.mass[j] / rho_j;
+        divergence += volume_j * (predicted_[j] - predicted_[i]).dot(grad);
+        c = 2.0 * volume_i * volume_j * shape;
+      } else {
+        divergence += p_.mass[j] / rho_i * (predicted_[j] - predicted_[i]).dot(grad);
+        // Eq. 15 with the masses averaged, so the matrix is symmetric (exact for equal masses).
+        c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * shape;
+      }
       // Dummies stay out of the Laplacian: the matrix is symmetric positive definite for every
       // solver, and all solvers see the same system.
       if (p_.is_dummy(j)) continue;
       diagonal -= c;
       if (unknown[j] >= 0) entries.emplace_back(row, unknown[j], c);  // else p_j = 0
     }
-    divergence /= rho_i;
     // Continuity of the unified equation, d eps/dt + div v_bar = 0: where solids move, the
     // projection makes room for them instead of leaving it to the relaxation term.
     if (!porosity_rate_.empty() && i < p_.fluid_count) divergence += porosity_rate_[i];
@@ -418,7 +473,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     const double source =
         cr / eps *
         (target / dt * divergence + s_.relaxation * eps * (target - p_.density[i]) / (dt * dt));
-    rhs(row) = -source;
+    rhs(row) = volume_form ? -volume_i * source : -source;
     x(row) = p_.pressure[i];  // warm start
   }
   for (const auto& r : rows) triplets.insert(triplets.end(), r.begin(), r.end());

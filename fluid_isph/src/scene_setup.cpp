@@ -1,6 +1,9 @@
 #include "cosim/isph/scene_setup.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace cosim::isph {
@@ -27,10 +30,80 @@ std::vector<Vec<D>> lattice(const Vec<D>& lo, const Vec<D>& hi, double dx) {
   return points;
 }
 
+// The lattice points to keep so that the local fraction kept follows `keep`: Floyd-Steinberg
+// error diffusion over the lattice (forward neighbours along each axis in 3D), which spreads
+// the kept points evenly instead of in the clumps of a random choice.
+template <int D>
+std::vector<std::size_t> dithered(const std::vector<Vec<D>>& points,
+                                  const std::vector<double>& keep, double dx) {
+  std::map<std::array<long, D>, std::size_t> at;
+  std::vector<std::array<long, D>> index(points.size());
+  for (std::size_t c = 0; c < points.size(); ++c) {
+    for (int a = 0; a < D; ++a) index[c][a] = std::lround(points[c](a) / dx - 0.5);
+    at[index[c]] = c;
+  }
+  std::vector<double> want(keep);
+  std::vector<std::size_t> kept;
+  for (const auto& [cell, c] : at) {  // lexicographic: the last axis is the slowest
+    const double value = want[c] >= 0.5 ? 1.0 : 0.0;
+    if (value > 0) kept.push_back(c);
+    const double error = want[c] - value;
+    auto push = [&](std::array<long, D> to, double share) {
+      const auto it = at.find(to);
+      if (it != at.end()) want[it->second] += share * error;
+    };
+    if constexpr (D == 2) {  // key (x, y): x slowest
+      push({cell[0], cell[1] + 1}, 7.0 / 16.0);
+      push({cell[0] + 1, cell[1] - 1}, 3.0 / 16.0);
+      push({cell[0] + 1, cell[1]}, 5.0 / 16.0);
+      push({cell[0] + 1, cell[1] + 1}, 1.0 / 16.0);
+    } else {
+      push({cell[0], cell[1], cell[2] + 1}, 1.0 / 3.0);
+      push({cell[0], cell[1] + 1, cell[2]}, 1.0 / 3.0);
+      push({cell[0] + 1, cell[1], cell[2]}, 1.0 / 3.0);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+// The fraction of each candidate fluid point to keep: eps from the solids at t0 (Eqs. 21-22,
+// the kernel normalized over its part inside the tank); 1 without solids.
+template <int D>
+std::vector<double> fraction_kept(const IsphSettings<D>& s, const Kernel<D>& kernel,
+                                  const std::vector<Vec<D>>& candidates,
+                                  const std::vector<Vec<D>>& boundary,
+                                  const SolidSample<D>& solids) {
+  std::vector<double> keep(candidates.size(), 1.0);
+  if (!s.interaction || solids.size() == 0 || candidates.empty()) return keep;
+  SolidInteraction<D> interaction(*s.interaction, kernel, s.density, s.viscosity, s.gravity);
+  interaction.set_solids(solids);
+  FluidParticles<D> points;
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    points.add(c, candidates[c], Vec<D>::Zero(), 0.0);
+  points.fluid_count = points.size();
+  std::vector<double> outside(candidates.size(), 0.0);
+  if (!boundary.empty()) {
+    CellGrid<D> grid;
+    grid.build(boundary, kernel.support());
+    const double support2 = kernel.support() * kernel.support();
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      grid.for_each_near(candidates[c], [&](int b) {
+        const double r2 = (candidates[c] - boundary[static_cast<std::size_t>(b)]).squaredNorm();
+        if (r2 < support2) outside[c] += s.lattice_volume * kernel.w(std::sqrt(r2));
+      });
+    }
+  }
+  const auto fraction = interaction.solid_fraction(points, outside);
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    keep[c] = std::clamp(1.0 - fraction.value[c], s.interaction->porosity_min, 1.0);
+  return keep;
+}
+
 }  // namespace
 
 template <int D>
-IsphSolver<D> build_solver(const scene::Scene& scene) {
+IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& solids) {
   const YAML::Node fluid = scene.root()["fluid"];
   const YAML::Node tank = scene.root()["geometry"]["tank"];
   if (!tank) {
@@ -126,8 +199,34 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
                      scene::as_vec<D>(g["velocity"]), g["start_time"].as<double>()});
   }
 
-  FluidParticles<D> p;
-  std::uint64_t next_id = 0;
+  // Boundary particles first (their kernel share normalizes the porosity of Eq. 22), added to
+  // the store after the fluid. Tank walls: `layers` layers outside each face, corners included;
+  // the layer touching the tank (within one spacing of it) is wall, the rest dummy.
+  struct BoundaryPoint {
+    Vec<D> x;
+    int wall;
+    bool dummy;
+  };
+  std::vector<BoundaryPoint> boundary;
+  const Vec<D> outer_lo = lo.array() - layers * dx, outer_hi = hi.array() + layers * dx;
+  for (const auto& x : lattice<D>(outer_lo, outer_hi, dx)) {
+    const bool inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
+    if (inside) continue;
+    const bool wall = (x.array() > lo.array() - dx).all() && (x.array() < hi.array() + dx).all();
+    boundary.push_back({x, -1, !wall});
+  }
+  if (gate) {
+    for (const auto& x : lattice<D>(gate->first, gate->second, dx)) {
+      if ((x.array() > lo.array()).all() && (x.array() < hi.array()).all()) {
+        // The outer shell of the gate faces the fluid; its core is dummy.
+        const bool core = (x.array() > gate->first.array() + dx).all() &&
+                          (x.array() < gate->second.array() - dx).all();
+        boundary.push_back({x, 0, core});
+      }
+    }
+  }
+
+  std::vector<Vec<D>> candidates;
   for (std::size_t r = 0; r < fluid["regions"].size(); ++r) {
     const YAML::Node region = fluid["regions"][r];
     const std::string key = "fluid.regions[" + std::to_string(r) + "]";
@@ -144,37 +243,34 @@ IsphSolver<D> build_solver(const scene::Scene& scene) {
         throw IsphError(scene.location(region, key) + "the fluid region overlaps the gate at " +
                         to_string<D>(x));
       }
-      p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell);  // Eq. 25: m constant
+      candidates.push_back(x);
     }
+  }
+  std::vector<Vec<D>> boundary_x;
+  for (const auto& b : boundary) boundary_x.push_back(b.x);
+  const std::vector<double> keep = fraction_kept<D>(s, kernel, candidates, boundary_x, solids);
+
+  // Where solids take up room, the lattice is thinned to the fraction eps of its points by
+  // error diffusion (the solver then relaxes the particles), so that every
+  // fluid particle carries the mass of a full lattice cell of water (Eq. 25 with one m for
+  // all): a particle that leaves a bed is an ordinary particle of the clear water, and one that
+  // enters a bed takes its volume m / (eps rho) there.
+  FluidParticles<D> p;
+  std::uint64_t next_id = 0;
+  for (std::size_t c : dithered<D>(candidates, keep, dx)) {
+    const Vec<D>& x = candidates[c];
+    p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell);  // Eq. 25: m constant
   }
   if (p.size() == 0) {
     throw IsphError(scene.location(fluid, "fluid.regions") + "no fluid particle: add a region");
   }
   p.fluid_count = p.size();
-
-  // Tank walls: `layers` layers of boundary particles outside each face, corners included.
-  const Vec<D> outer_lo = lo.array() - layers * dx, outer_hi = hi.array() + layers * dx;
-  for (const auto& x : lattice<D>(outer_lo, outer_hi, dx)) {
-    const bool inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
-    if (inside) continue;
-    // The layer touching the tank (within one spacing of it) is wall, the rest dummy.
-    const bool wall = (x.array() > lo.array() - dx).all() && (x.array() < hi.array() + dx).all();
-    p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell, -1, !wall);
-  }
-  if (gate) {
-    for (const auto& x : lattice<D>(gate->first, gate->second, dx)) {
-      if ((x.array() > lo.array()).all() && (x.array() < hi.array()).all()) {
-        // The outer shell of the gate faces the fluid; its core is dummy.
-        const bool core = (x.array() > gate->first.array() + dx).all() &&
-                          (x.array() < gate->second.array() - dx).all();
-        p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell, 0, core);
-      }
-    }
-  }
+  for (const auto& b : boundary)
+    p.add(next_id++, b.x, Vec<D>::Zero(), s.density * zone_eps(b.x) * cell, b.wall, b.dummy);
   return IsphSolver<D>(std::move(s), std::move(p), std::move(walls));
 }
 
-template IsphSolver<2> build_solver<2>(const scene::Scene&);
-template IsphSolver<3> build_solver<3>(const scene::Scene&);
+template IsphSolver<2> build_solver<2>(const scene::Scene&, const SolidSample<2>&);
+template IsphSolver<3> build_solver<3>(const scene::Scene&, const SolidSample<3>&);
 
 }  // namespace cosim::isph

@@ -100,6 +100,11 @@ struct IsphPhaseSeconds {
   double other = 0.0;
 };
 
+struct RelaxationResult {
+  int iterations = 0;
+  double density_error = 0.0;  // largest |<rho> - eps rho| / (eps rho) inside at the end
+};
+
 template <int D>
 class IsphSolver {
  public:
@@ -120,9 +125,11 @@ class IsphSolver {
   std::vector<std::string> active_terms() const;
 
   // The solids at the start of the next step (porosity, drag and buoyancy are computed from
-  // them). The first call also sets the fluid masses from the porosity at t0 (Eq. 25: m
-  // constant), so that the fluid inside a bed starts at its reference density.
+  // them).
   void set_solids(SolidSample<D> solids);
+  // Moves the fluid particles (solids held) until the interior kernel density is within
+  // `tolerance` of eps rho: the start of a scene whose lattice was thinned by the solids.
+  RelaxationResult relax_initial_state(int max_iterations, double tolerance);
   // Fluid force on each solid at the current state (the Init reply of the parallel scheme).
   const SolidExchange<D>& refresh_exchange();
   // Force on each solid from the last step, in the order of the solids given, and the reaction
@@ -158,10 +165,8 @@ class IsphSolver {
   CellGrid<D> grid_;
   PressurePoissonSolver ppe_;
   std::optional<SolidInteraction<D>> interaction_;
-  bool masses_set_ = false;
   SolidExchange<D> exchange_;
   std::vector<Vec<D>> reaction_;  // N per fluid particle (per unit depth in 2D)
-  std::vector<double> raw_porosity_;  // eps of each fluid particle before smoothing
   std::vector<double> porosity_rate_;  // d eps / dt at each particle's position (1/s); from solids
   // Neighbour lists (CSR), rebuilt every step: pair k of particle i is j = nbr_[k], with
   // r_ij = x_i - x_j, W_ij and F_ij = dW/dr / r (so grad_i W_ij = F_ij r_ij).

@@ -8,7 +8,9 @@
 
 namespace cosim::isph {
 
+// `solids`: the solids at t0, for a scene whose fluid interacts with them (their porosity
+// thins the initial fluid lattice).
 template <int D>
-IsphSolver<D> build_solver(const scene::Scene& scene);
+IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& solids = {});
 
 }  // namespace cosim::isph

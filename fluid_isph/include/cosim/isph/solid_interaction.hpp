@@ -118,7 +118,7 @@ class SolidInteraction {
   // Eqs. 21-22: 1 - eps at each particle from the solids, with the kernel normalized over the
   // part of its support inside the tank (1 minus the boundary particles' share), and its rate
   // d(1 - eps)/dt at the fixed point (1/s) from the solids' velocities: the source of the
-  // continuity equation d eps/dt + div v_bar = 0. Fluid particles only, boundary particles get 0.
+  // continuity equation d eps/dt + div v_bar = 0. Fluid particles only; the others get 0.
   struct Fraction {
     std::vector<double> value, rate;
   };

@@ -1,0 +1,98 @@
+// One sphere settling in still liquid (configs/validation/coupled_settling_sphere.yaml): the
+// fluid and DEM libraries coupled in-process with the serial scheme of cosim, the bead's
+// terminal speed against the lone-sphere value of the drag law.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../config_scene.hpp"
+#include "cosim/dem/scene_schema.hpp"
+#include "cosim/dem/scene_setup.hpp"
+#include "cosim/isph/scene_schema.hpp"
+#include "cosim/isph/scene_setup.hpp"
+
+namespace {
+
+using namespace cosim;
+
+template <int D>
+isph::SolidSample<D> sample_of(const dem::ParticleStore<D>& p) {
+  isph::SolidSample<D> s;
+  s.id = p.id;
+  s.position = p.position;
+  s.velocity = p.velocity;
+  s.density = p.density;
+  for (double r : p.radius) s.diameter.push_back(2.0 * r);
+  return s;
+}
+
+struct Settling {
+  double measured;  // m/s, mean settling speed over the timing window
+  double expected;  // m/s, lone sphere (eps = 1) under the scene's drag law
+};
+
+Settling settle(const std::vector<std::pair<std::string, std::string>>& edits) {
+  const auto scene = validation::load_config(
+      "coupled_settling_sphere.yaml",
+      scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()), edits);
+  auto solid = dem::build_solver<3>(scene);
+  auto fluid = isph::build_solver<3>(scene, sample_of<3>(solid.particles()));
+  const double dt_max = scene.root()["time"]["dt"].as<double>();
+  const double t_end = scene.root()["time"]["end"].as<double>();
+  double sum = 0.0, weight = 0.0;
+  while (fluid.time() < t_end - 1e-12) {
+    fluid.set_solids(sample_of<3>(solid.particles()));
+    const double dt = std::min({dt_max, fluid.stable_dt(), t_end - fluid.time()});
+    fluid.step(dt);
+    solid.particles().external_force[0] = fluid.exchange().force[0];
+    solid.advance(dt, static_cast<unsigned>(std::ceil(dt / solid.stable_dt())));
+    if (fluid.time() > 0.15) {
+      sum += -solid.particles().velocity[0](2) * dt;
+      weight += dt;
+    }
+  }
+  const auto& f = fluid.settings();
+  const double d = 2.0 * solid.particles().radius[0];
+  return {sum / weight, isph::terminal_speed(*f.interaction->drag, 1.0, d,
+                                             solid.particles().density[0], f.density,
+                                             f.viscosity, 9.81)};
+}
+
+void report(const char* what, const Settling& s) {
+  std::printf("%s: settling speed %.4f m/s, lone-sphere value %.4f m/s (%+.1f %%)\n", what,
+              s.measured, s.expected, 100.0 * (s.measured - s.expected) / s.expected);
+}
+
+TEST(SettlingSphere, ReynoldsNumber100WithinFivePercent) {
+  const Settling s = settle({});
+  report("Re ~ 100, ergun_wen_yu, dx = d", s);
+  EXPECT_NEAR(s.measured, s.expected, 0.05 * s.expected);
+}
+
+TEST(SettlingSphere, ReynoldsNumber10) {
+  const Settling s = settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"}});
+  report("Re ~ 10, ergun_wen_yu, dx = d", s);
+  // Reported (docs/validation.md): the bead's own reaction drags the fluid around it along, and
+  // at dx = d the interpolated fluid velocity follows the bead; asserted only to 15 %.
+  EXPECT_NEAR(s.measured, s.expected, 0.15 * s.expected);
+}
+
+TEST(SettlingSphere, AkbariLawFallsFarTooFastAtHighPorosity) {
+  // The paper's own weak point: at eps -> 1 the akbari law keeps only its quadratic term with
+  // beta_c = 1.1 (C_d = 0.73 at every Re), so a lone bead settles too fast at Re ~ 10.
+  const Settling reference =
+      settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"}});
+  const Settling akbari = settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"},
+                                  {"drag: ergun_wen_yu", "drag: akbari"}});
+  std::printf("Re ~ 10: akbari settles at %.4f m/s, %+.0f %% against the Schiller-Naumann "
+              "sphere's %.4f m/s\n",
+              akbari.measured, 100.0 * (akbari.measured - reference.expected) / reference.expected,
+              reference.expected);
+  EXPECT_GT(akbari.measured, 1.2 * reference.expected);
+}
+
+}  // namespace
