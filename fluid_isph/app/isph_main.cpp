@@ -71,7 +71,7 @@ class SessionD : public protocol::PartnerSession {
     std::optional<RelaxationResult> relaxed;
     if (solver_.couples_solids() && solids.ids_size() > 0) {
       try {
-        relaxed = solver_.relax_initial_state(200, 0.01);
+        relaxed = solver_.relax_initial_state(200, 0.05);
       } catch (const IsphError& e) {
         throw PartnerFailure(v1::Error::CODE_NUMERICAL,
                              std::string("initial relaxation: ") + e.what());
@@ -89,7 +89,9 @@ class SessionD : public protocol::PartnerSession {
     if (relaxed) {
       reply.add_active_terms("initial particle relaxation around the solids: " +
                              std::to_string(relaxed->iterations) + " iterations, density error " +
-                             std::to_string(100.0 * relaxed->density_error) + " %");
+                             std::to_string(100.0 * relaxed->mean_density_error) +
+                             " % mean, " + std::to_string(100.0 * relaxed->density_error) +
+                             " % largest");
     }
     return reply;
   }

@@ -271,16 +271,24 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   // Projection steps with the velocities reset after each: the density-relaxation term of Eq.
   // 20 moves the particles of a thinned lattice until their kernel density meets eps rho, while
   // the solids stay where they are. Time does not advance.
+  // Without gravity and viscosity: only the particles' arrangement is relaxed (a stronger
+  // relaxation coefficient than the scene's overshoots and lifts the free surface).
   const double dt = 0.05 * std::sqrt(kernel_.h() / std::max(s_.gravity.norm(), 1e-12));
   const double time = time_;
   const std::uint64_t steps = steps_;
+  const bool viscous = s_.viscous;
+  const Vec<D> gravity = s_.gravity;
+  s_.gravity.setZero();
+  s_.viscous = false;
   RelaxationResult result;
   for (; result.iterations < max_iterations; ++result.iterations) {
     find_neighbours();
     update_porosity();
     update_density_and_surface();
     result.density_error = stats_.density_error_max;
-    if (result.density_error < tolerance) break;
+    result.mean_density_error = stats_.density_error_mean;
+    if (std::abs(result.mean_density_error) < 0.1 * tolerance && result.density_error < tolerance)
+      break;
     reaction_.clear();
     predict(dt);
     solve_pressure(dt);
@@ -289,6 +297,8 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
     time_ = time;
   }
   for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.pressure[i] = 0.0;
+  s_.gravity = gravity;
+  s_.viscous = viscous;
   steps_ = steps;
   seconds_ = {};
   return result;
@@ -454,9 +464,10 @@ void IsphSolver<D>::solve_pressure(double dt) {
         divergence += volume_j * (predicted_[j] - predicted_[i]).dot(grad);
         c = 2.0 * volume_i * volume_j * shape;
       } else {
-        divergence += p_.mass[j] / rho_i * (predicted_[j] - predicted_[i]).dot(grad);
+        divergence += p_.mass[j] * (predicted_[j] - predicted_[i]).dot(grad);
         // Eq. 15 with the masses averaged, so the matrix is symmetric (exact for equal masses).
-        c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * shape;
+        c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
+            nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
       }
       // Dummies stay out of the Laplacian: the matrix is symmetric positive definite for every
       // solver, and all solvers see the same system.
@@ -464,6 +475,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
       diagonal -= c;
       if (unknown[j] >= 0) entries.emplace_back(row, unknown[j], c);  // else p_j = 0
     }
+    if (!volume_form) divergence /= rho_i;
     // Continuity of the unified equation, d eps/dt + div v_bar = 0: where solids move, the
     // projection makes room for them instead of leaving it to the relaxation term.
     if (!porosity_rate_.empty() && i < p_.fluid_count) divergence += porosity_rate_[i];

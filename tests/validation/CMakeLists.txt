@@ -19,3 +19,11 @@ target_link_libraries(coupled_validation PRIVATE isph_core isph_schema dem_core 
 target_compile_definitions(coupled_validation PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(coupled_validation TEST_PREFIX "validation.coupled." DISCOVERY_TIMEOUT 30
                      PROPERTIES TIMEOUT 600)
+
+# Coupled cases with the real processes (cosim + isph + dem).
+foreach(case glass_bead_dam_break)
+  add_test(NAME validation.coupled.${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/coupled/cases.py
+                   ${CMAKE_BINARY_DIR}/bin ${case})
+  set_tests_properties(validation.coupled.${case} PROPERTIES TIMEOUT 900)
+endforeach()

@@ -102,7 +102,8 @@ struct IsphPhaseSeconds {
 
 struct RelaxationResult {
   int iterations = 0;
-  double density_error = 0.0;  // largest |<rho> - eps rho| / (eps rho) inside at the end
+  double density_error = 0.0;       // largest |<rho> - eps rho| / (eps rho) inside at the end
+  double mean_density_error = 0.0;  // its mean (signed)
 };
 
 template <int D>
@@ -128,7 +129,8 @@ class IsphSolver {
   // them).
   void set_solids(SolidSample<D> solids);
   // Moves the fluid particles (solids held) until the interior kernel density is within
-  // `tolerance` of eps rho: the start of a scene whose lattice was thinned by the solids.
+  // `tolerance` of eps rho everywhere and within a tenth of it on average, or for
+  // `max_iterations`: the start of a scene whose lattice was thinned by the solids.
   RelaxationResult relax_initial_state(int max_iterations, double tolerance);
   // Fluid force on each solid at the current state (the Init reply of the parallel scheme).
   const SolidExchange<D>& refresh_exchange();
