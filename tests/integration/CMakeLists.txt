@@ -30,6 +30,8 @@ set(CASES
   fault_isph_ppe_not_converging
   fault_isph_region_outside_tank
   restart_from_an_older_checkpoint
+  restart_coupled_bitwise
+  integration_coupled_schemes_agree
   scene_refuses_to_mix_runs
   scene_cli_refuses_bad_scene)
 foreach(case ${CASES})

@@ -416,6 +416,40 @@ def fault_isph_region_outside_tank(bindir):
     run.cleanup()
 
 
+def restart_coupled_bitwise(bindir):
+    """Water and beads with the real partners: the fluid's positions, velocities, pressure and
+    masses and the DEM's state with its contact history resume bit for bit."""
+    _restart_bitwise(bindir, "coupled_dam_break_small.yaml", 137)
+
+
+def integration_coupled_schemes_agree(bindir):
+    """The parallel scheme (solid one step behind on the forces) and fixed DEM subcycles run the
+    real partners to the same physics as the serial scheme: the beads' centroid within a tenth
+    of a diameter (single beads of a loose packing part ways through their collisions)."""
+    serial = Run(bindir, "coupled_dam_break_small.yaml", "serial")
+    serial()
+    serial.expect_exit(0)
+    serial.expect_log("drag on the solids and its reaction: blended",
+                      "buoyancy on the solids: -V_s grad p", "initial particle relaxation")
+    text = open(serial.scene).read()
+    with open(serial.scene, "w") as out:
+        out.write(text.replace("scheme: serial", "scheme: parallel, subcycles: 12"))
+    parallel = Run(bindir, serial.scene, "parallel")
+    parallel()
+    parallel.expect_exit(0)
+    a, b = serial.final_state("solid"), parallel.final_state("solid")
+    moved = np.max(np.abs(a["position"] - read_h5_initial(serial)))
+    check(moved > 1e-3, "the beads did not move (%g m)" % moved)
+    gap = np.linalg.norm(a["position"].mean(axis=0) - b["position"].mean(axis=0))
+    check(gap < 0.27e-3, "serial and parallel bead centroids differ by %g m" % gap)
+    serial.cleanup()
+    parallel.cleanup()
+
+
+def read_h5_initial(run):
+    return read_h5(os.path.join(run.run_dir, "frames", "solid_000000.h5"))["position"][:, :2]
+
+
 def restart_from_an_older_checkpoint(bindir):
     """Resuming from a checkpoint that is not the newest: the later checkpoints (the part of
     the run being redone) are dropped, and the run ends with a valid latest.yaml."""
