@@ -253,7 +253,9 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
       if (r2 >= support2) return;
       const double weight = volume[j] * kernel_.w(std::sqrt(r2)) / shepard[k];
       f -= weight * out.drag[k] / force_depth(k);
-      rate += drag_factors[k] * weight * weight / force_depth(k);
+      // The fluid around a bead relaxes towards it together: a uniform change dv of the fluid
+      // velocity changes the force on j by K_k w_kj dv, so the rate is sum_k K_k w_kj / m_j.
+      rate += drag_factors[k] * weight / force_depth(k);
     });
     fluid_force[j] = f;
     fluid_rate = std::max(fluid_rate, rate / (particles.porosity[j] * particles.mass[j]));

@@ -14,9 +14,9 @@
 
 namespace {
 
-// Not met yet (docs/validation.md): the measured pressure drop is several times Ergun's,
-// because the fluid streams through the moving bed faster than the volume it displaces; the
-// test runs with --gtest_also_run_disabled_tests and prints the figure.
+// Not met yet (docs/validation.md): the pressure drop is about 1.5 times Ergun's, because the
+// liquid streams through the moving bed faster than the volume it displaces; the test runs
+// with --gtest_also_run_disabled_tests and prints its figures.
 TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const auto scene = cosim::validation::load_config(
       "coupled_packed_bed.yaml",
@@ -42,13 +42,14 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const double dx = fluid.settings().spacing, rho = fluid.settings().density;
   const double mu = rho * fluid.settings().viscosity, g = 9.81, d = 2.0 * beads.radius[0];
   const double dt = 1e-3, t_end = 0.2;
-  double sum_excess = 0.0;
+  double sum_excess = 0.0, sum_porosity = 0.0, sum_fluid_speed = 0.0, sum_drag = 0.0;
   int samples = 0;
   while (fluid.time() < t_end - 1e-12) {
-    for (auto& x : bed.position) x(1) -= speed * dt;
-    const double shift = speed * (fluid.time() + dt);
     fluid.set_solids(bed);
-    fluid.step(std::min(dt, fluid.stable_dt()));
+    const double step = std::min(dt, fluid.stable_dt());
+    fluid.step(step);
+    for (auto& x : bed.position) x(1) -= speed * step;
+    const double shift = speed * fluid.time();
     if (fluid.time() < 0.1) continue;
     // Mean pressure and height of the fluid in a band below and one above the bed, two to four
     // spacings away from it (outside its smoothed edge).
@@ -70,6 +71,12 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
     const double dp = p_sum[0] / n[0] - p_sum[1] / n[1];
     sum_excess += dp - rho * g * (y_sum[1] / n[1] - y_sum[0] / n[0]);
     ++samples;
+    const auto& exchange = fluid.exchange();
+    for (std::size_t k = 0; k < bed.size(); ++k) {
+      sum_porosity += exchange.porosity[k];
+      sum_fluid_speed += exchange.fluid_velocity[k](1);
+      sum_drag += exchange.drag[k](1);
+    }
   }
   const double eps = 1.0 - std::numbers::pi / 6.0;  // touching spheres on a square lattice, slab d
   const double length = bed_hi - bed_lo;
@@ -77,8 +84,13 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
                         1.75 * (1 - eps) * rho * speed * speed / (eps * eps * eps * d)) *
                        length;
   const double measured = sum_excess / samples;
-  std::printf("packed bed: pressure drop %.1f Pa, Ergun %.1f Pa (%+.1f %%), eps = %.3f\n",
-              measured, ergun, 100.0 * (measured - ergun) / ergun, eps);
+  const double width = 0.0324, beads_n = static_cast<double>(bed.size() * samples);
+  std::printf("packed bed: pressure drop %.1f Pa, Ergun %.1f Pa (%+.1f %%), eps = %.3f; at the "
+              "beads: eps %.3f, fluid velocity %.4f m/s (continuity: %.4f), drag / (eps d W) "
+              "%.1f Pa\n",
+              measured, ergun, 100.0 * (measured - ergun) / ergun, eps, sum_porosity / beads_n,
+              sum_fluid_speed / beads_n, (1 - eps) * speed / eps,
+              sum_drag / samples / (eps * d * width));
   EXPECT_NEAR(measured, ergun, 0.05 * ergun);
 }
 
