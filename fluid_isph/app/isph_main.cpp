@@ -87,11 +87,10 @@ class SessionD : public protocol::PartnerSession {
     *reply.mutable_forces() = forces_of<D>(solids, solver_);
     for (const auto& term : solver_.active_terms()) reply.add_active_terms(term);
     if (relaxed) {
-      reply.add_active_terms("initial particle relaxation around the solids: " +
-                             std::to_string(relaxed->iterations) + " iterations, density error " +
-                             std::to_string(100.0 * relaxed->mean_density_error) +
-                             " % mean, " + std::to_string(100.0 * relaxed->density_error) +
-                             " % largest");
+      reply.add_active_terms(
+          "initial particle relaxation around the solids: " + std::to_string(relaxed->iterations) +
+          " iterations, density error " + std::to_string(100.0 * relaxed->mean_density_error) +
+          " % mean, " + std::to_string(100.0 * relaxed->density_error) + " % largest");
     }
     return reply;
   }

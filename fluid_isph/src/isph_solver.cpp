@@ -72,13 +72,13 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
   if (!s_.porous_zones.empty()) terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
   if (interaction_) {
     const auto& in = interaction_->settings();
-    terms.push_back("porosity from the solids (Eqs. 21-25, eps >= " +
-                    std::to_string(in.porosity_min) + ")");
+    terms.push_back(
+        "porosity from the solids (Eqs. 21-25, eps >= " + std::to_string(in.porosity_min) + ")");
     if (in.drag) terms.push_back("drag on the solids and its reaction: " + drag_law_name(*in.drag));
     if (in.buoyancy)
-      terms.push_back(std::string("buoyancy on the solids: ") +
-                      (*in.buoyancy == BuoyancyModel::Archimedes ? "archimedes (Eq. 26)"
-                                                                 : "-V_s grad p"));
+      terms.push_back(
+          std::string("buoyancy on the solids: ") +
+          (*in.buoyancy == BuoyancyModel::Archimedes ? "archimedes (Eq. 26)" : "-V_s grad p"));
   }
   if (!walls_.empty()) terms.push_back("moving walls");
   if (s_.shifting > 0)
@@ -200,7 +200,8 @@ void IsphSolver<D>::update_porosity() {
       if (den > 0) value[i] = std::min(value[i], num / den);
     }
     for (std::size_t i = p_.fluid_count; i < n; ++i) {
-      if (p_.is_dummy(i) && p_.anchor[i] >= 0) value[i] = value[static_cast<std::size_t>(p_.anchor[i])];
+      if (p_.is_dummy(i) && p_.anchor[i] >= 0)
+        value[i] = value[static_cast<std::size_t>(p_.anchor[i])];
     }
   }
   // The porosity is kernel-smoothed (`porosity_smoothing` passes) with the weights of the
@@ -260,8 +261,9 @@ template <int D>
 void IsphSolver<D>::set_solids(SolidSample<D> solids) {
   if (!interaction_) {
     if (solids.size() == 0) return;
-    throw IsphError("the scene has solids but no fluid.interaction: name the drag and buoyancy "
-                    "(each may be 'none') so the fluid knows how they act on each other");
+    throw IsphError(
+        "the scene has solids but no fluid.interaction: name the drag and buoyancy "
+        "(each may be 'none') so the fluid knows how they act on each other");
   }
   interaction_->set_solids(std::move(solids));
 }

@@ -54,10 +54,10 @@ double wen_yu_factor(const DragInputs& in) {  // Eq. 36, the paper's exponent -2
   const double re = eps * in.density * in.diameter * in.relative_speed / in.dynamic_viscosity;
   // C_d |v_r| written as 24 mu / (eps rho d) (1 + 0.15 Re^0.687) below Re = 1000, which stays
   // finite at v_r = 0.
-  const double cd_speed =
-      re < 1000.0 ? 24.0 * in.dynamic_viscosity / (eps * in.density * in.diameter) *
-                        (1.0 + 0.15 * std::pow(re, 0.687))
-                  : 0.44 * in.relative_speed;
+  const double cd_speed = re < 1000.0
+                              ? 24.0 * in.dynamic_viscosity / (eps * in.density * in.diameter) *
+                                    (1.0 + 0.15 * std::pow(re, 0.687))
+                              : 0.44 * in.relative_speed;
   return 0.75 * cd_speed * in.density * std::pow(eps, -2.7) * in.volume / in.diameter;
 }
 
@@ -86,9 +86,8 @@ double terminal_speed(DragLaw law, double porosity, double diameter, double soli
   const double volume = std::numbers::pi * diameter * diameter * diameter / 6.0;
   const double weight = (solid_density - fluid_density) * volume * gravity;
   auto excess = [&](double speed) {
-    const DragInputs in{porosity, diameter,
-                        volume,   speed,
-                        fluid_density, fluid_density * kinematic_viscosity,
+    const DragInputs in{porosity, diameter,      volume,
+                        speed,    fluid_density, fluid_density * kinematic_viscosity,
                         alpha_c,  beta_c};
     return drag_factor(law, in) * speed - weight;
   };
@@ -217,7 +216,8 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
       drag_factors[k] = wet * drag_factor(*s_.drag, in);
       out.drag[k] = drag_factors[k] * vr;
       force += out.drag[k];
-      if (solids_.density[k] > 0) solid_rate = std::max(solid_rate, drag_factors[k] / (solids_.density[k] * vs));
+      if (solids_.density[k] > 0)
+        solid_rate = std::max(solid_rate, drag_factors[k] / (solids_.density[k] * vs));
     }
     if (s_.buoyancy == BuoyancyModel::Archimedes) {
       force -= wet * rho_ * vs * gravity_;  // Eq. 26: the rho_f V_s g part
@@ -234,7 +234,8 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
         grad_sum += volume[j] * (particles.pressure[j] - p_k) * gw;
         moment -= volume[j] * gw * r.transpose();
       });
-      if (std::abs(moment.determinant()) > 1e-3) force -= vs * (moment.transpose().inverse() * grad_sum);
+      if (std::abs(moment.determinant()) > 1e-3)
+        force -= vs * (moment.transpose().inverse() * grad_sum);
     }
     out.force[k] = force;
   }

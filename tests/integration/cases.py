@@ -10,7 +10,7 @@ import time
 import numpy as np
 import yaml
 
-from harness import (SCENES, Failure, Run, check, expect_no_children, expect_readable_checkpoint,
+from harness import (SCENES, Run, check, expect_no_children, expect_readable_checkpoint, main,
                      read_h5, same_bits)
 
 G = 9.81
@@ -492,10 +492,4 @@ def scene_cli_refuses_bad_scene(bindir):
 
 
 if __name__ == "__main__":
-    bindir, case = sys.argv[1], sys.argv[2]
-    try:
-        globals()[case](bindir)
-    except Failure as e:
-        print("FAILED: %s\n%s" % (case, e), file=sys.stderr)
-        sys.exit(1)
-    print("passed: " + case)
+    main(globals())

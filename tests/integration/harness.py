@@ -146,3 +146,15 @@ def expect_readable_checkpoint(run):
         check(checksum(path) == f["checksum"], "checkpoint file %s does not match" % path)
         read_h5(path)
     return m
+
+
+def main(cases):
+    """Runs the case named on the command line (after the bin folder) from `cases`, a module's
+    globals(): exit 0 when it passes, 1 with the reason when it fails."""
+    bindir, case = sys.argv[1], sys.argv[2]
+    try:
+        cases[case](bindir)
+    except Failure as e:
+        print("FAILED: %s\n%s" % (case, e), file=sys.stderr)
+        sys.exit(1)
+    print("passed: " + case)

@@ -132,9 +132,9 @@ void check_exchange_balance() {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double dx = kD;
   const Kernel<D> kernel(KernelType::WendlandC2, 1.3 * dx);
-  SolidInteraction<D> interaction({DragLaw::Blended, BuoyancyModel::PressureGradient, 0.3, 0.0,
-                                   200.0, 1.1},
-                                  kernel, kRho, kNu, Vec<D>::UnitY() * -9.81);
+  SolidInteraction<D> interaction(
+      {DragLaw::Blended, BuoyancyModel::PressureGradient, 0.3, 0.0, 200.0, 1.1}, kernel, kRho, kNu,
+      Vec<D>::UnitY() * -9.81);
   auto fluid = fluid_lattice<D>(D == 2 ? 30 : 10, dx, 0.6);
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     for (int a = 0; a < D; ++a) {
@@ -181,8 +181,12 @@ void check_exchange_balance() {
   EXPECT_GT(buoyancy, 0.0);
 }
 
-TEST(Exchange, DragAndReactionSumToZeroIn2D) { check_exchange_balance<2>(); }
-TEST(Exchange, DragAndReactionSumToZeroIn3D) { check_exchange_balance<3>(); }
+TEST(Exchange, DragAndReactionSumToZeroIn2D) {
+  check_exchange_balance<2>();
+}
+TEST(Exchange, DragAndReactionSumToZeroIn3D) {
+  check_exchange_balance<3>();
+}
 
 }  // namespace
 }  // namespace cosim::isph

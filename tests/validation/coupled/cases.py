@@ -11,7 +11,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "integration"))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from harness import Failure, Run, check  # noqa: E402
+from harness import Run, check, main  # noqa: E402
 from run_frames import coupled_fronts, frames, read_frame  # noqa: E402
 
 
@@ -73,10 +73,4 @@ def glass_bead_dam_break(bindir):
 
 
 if __name__ == "__main__":
-    bindir, case = sys.argv[1], sys.argv[2]
-    try:
-        globals()[case](bindir)
-    except Failure as e:
-        print("FAILED: %s\n%s" % (case, e), file=sys.stderr)
-        sys.exit(1)
-    print("passed: " + case)
+    main(globals())

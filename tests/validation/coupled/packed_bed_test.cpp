@@ -1,5 +1,6 @@
-// Flow through a packed bed against the Ergun equation (configs/validation/coupled_packed_bed.yaml),
-// in-process: the fluid library with a kinematic bed of beads placed by the DEM's scene setup.
+// Flow through a packed bed against the Ergun equation
+// (configs/validation/coupled_packed_bed.yaml), in-process: the fluid library with a kinematic bed
+// of beads placed by the DEM's scene setup.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,9 +20,8 @@ namespace {
 // with --gtest_also_run_disabled_tests and prints its figures.
 TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const auto scene = cosim::validation::load_config(
-      "coupled_packed_bed.yaml",
-      cosim::scene::scene_schema(cosim::isph::fluid_section_schema(),
-                                 cosim::dem::solid_section_schema()));
+      "coupled_packed_bed.yaml", cosim::scene::scene_schema(cosim::isph::fluid_section_schema(),
+                                                            cosim::dem::solid_section_schema()));
   const auto dem = cosim::dem::build_solver<2>(scene);
   const double speed = 0.01;  // m/s, the bed's, downwards
   cosim::isph::SolidSample<2> bed;
@@ -85,12 +85,12 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
                        length;
   const double measured = sum_excess / samples;
   const double width = 0.0324, beads_n = static_cast<double>(bed.size() * samples);
-  std::printf("packed bed: pressure drop %.1f Pa, Ergun %.1f Pa (%+.1f %%), eps = %.3f; at the "
-              "beads: eps %.3f, fluid velocity %.4f m/s (continuity: %.4f), drag / (eps d W) "
-              "%.1f Pa\n",
-              measured, ergun, 100.0 * (measured - ergun) / ergun, eps, sum_porosity / beads_n,
-              sum_fluid_speed / beads_n, (1 - eps) * speed / eps,
-              sum_drag / samples / (eps * d * width));
+  std::printf(
+      "packed bed: pressure drop %.1f Pa, Ergun %.1f Pa (%+.1f %%), eps = %.3f; at the "
+      "beads: eps %.3f, fluid velocity %.4f m/s (continuity: %.4f), drag / (eps d W) "
+      "%.1f Pa\n",
+      measured, ergun, 100.0 * (measured - ergun) / ergun, eps, sum_porosity / beads_n,
+      sum_fluid_speed / beads_n, (1 - eps) * speed / eps, sum_drag / samples / (eps * d * width));
   EXPECT_NEAR(measured, ergun, 0.05 * ergun);
 }
 

@@ -57,9 +57,9 @@ Settling settle(const std::vector<std::pair<std::string, std::string>>& edits) {
   }
   const auto& f = fluid.settings();
   const double d = 2.0 * solid.particles().radius[0];
-  return {sum / weight, isph::terminal_speed(*f.interaction->drag, 1.0, d,
-                                             solid.particles().density[0], f.density,
-                                             f.viscosity, 9.81)};
+  return {sum / weight,
+          isph::terminal_speed(*f.interaction->drag, 1.0, d, solid.particles().density[0],
+                               f.density, f.viscosity, 9.81)};
 }
 
 void report(const char* what, const Settling& s) {
@@ -88,10 +88,11 @@ TEST(SettlingSphere, AkbariLawFallsFarTooFastAtHighPorosity) {
       settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"}});
   const Settling akbari = settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"},
                                   {"drag: ergun_wen_yu", "drag: akbari"}});
-  std::printf("Re ~ 10: akbari settles at %.4f m/s, %+.0f %% against the Schiller-Naumann "
-              "sphere's %.4f m/s\n",
-              akbari.measured, 100.0 * (akbari.measured - reference.expected) / reference.expected,
-              reference.expected);
+  std::printf(
+      "Re ~ 10: akbari settles at %.4f m/s, %+.0f %% against the Schiller-Naumann "
+      "sphere's %.4f m/s\n",
+      akbari.measured, 100.0 * (akbari.measured - reference.expected) / reference.expected,
+      reference.expected);
   EXPECT_GT(akbari.measured, 1.2 * reference.expected);
 }
 

@@ -168,7 +168,7 @@ class IsphSolver {
   PressurePoissonSolver ppe_;
   std::optional<SolidInteraction<D>> interaction_;
   SolidExchange<D> exchange_;
-  std::vector<Vec<D>> reaction_;  // N per fluid particle (per unit depth in 2D)
+  std::vector<Vec<D>> reaction_;       // N per fluid particle (per unit depth in 2D)
   std::vector<double> porosity_rate_;  // d eps / dt at each particle's position (1/s); from solids
   // Neighbour lists (CSR), rebuilt every step: pair k of particle i is j = nbr_[k], with
   // r_ij = x_i - x_j, W_ij and F_ij = dW/dr / r (so grad_i W_ij = F_ij r_ij).

@@ -72,11 +72,11 @@ double terminal_speed(DragLaw law, double porosity, double diameter, double soli
                       double alpha_c = 200.0, double beta_c = 1.1);
 
 struct InteractionSettings {
-  std::optional<DragLaw> drag;             // none: no drag term
+  std::optional<DragLaw> drag;            // none: no drag term
   std::optional<BuoyancyModel> buoyancy;  // none: no buoyancy term
-  double porosity_min = 0.3;               // eps is clamped to [porosity_min, 1]
-  double slab_depth = 0.0;                 // 2D: m; 0 uses each bead's diameter
-  double alpha_c = 200.0, beta_c = 1.1;    // Akbari's constants for the akbari law
+  double porosity_min = 0.3;              // eps is clamped to [porosity_min, 1]
+  double slab_depth = 0.0;                // 2D: m; 0 uses each bead's diameter
+  double alpha_c = 200.0, beta_c = 1.1;   // Akbari's constants for the akbari law
 };
 
 // The solids as the fluid sees them (from the protocol's SolidState).
