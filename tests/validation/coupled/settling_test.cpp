@@ -10,25 +10,13 @@
 #include <vector>
 
 #include "../config_scene.hpp"
+#include "../coupled_loop.hpp"
 #include "cosim/dem/scene_schema.hpp"
-#include "cosim/dem/scene_setup.hpp"
 #include "cosim/isph/scene_schema.hpp"
-#include "cosim/isph/scene_setup.hpp"
 
 namespace {
 
 using namespace cosim;
-
-template <int D>
-isph::SolidSample<D> sample_of(const dem::ParticleStore<D>& p) {
-  isph::SolidSample<D> s;
-  s.id = p.id;
-  s.position = p.position;
-  s.velocity = p.velocity;
-  s.density = p.density;
-  for (double r : p.radius) s.diameter.push_back(2.0 * r);
-  return s;
-}
 
 struct Settling {
   double measured;  // m/s, mean settling speed over the timing window
@@ -39,22 +27,19 @@ Settling settle(const std::vector<std::pair<std::string, std::string>>& edits) {
   const auto scene = validation::load_config(
       "coupled_settling_sphere.yaml",
       scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()), edits);
-  auto solid = dem::build_solver<3>(scene);
-  auto fluid = isph::build_solver<3>(scene, sample_of<3>(solid.particles()));
+  validation::CoupledRun<3> run(scene);
   const double dt_max = scene.root()["time"]["dt"].as<double>();
   const double t_end = scene.root()["time"]["end"].as<double>();
   double sum = 0.0, weight = 0.0;
-  while (fluid.time() < t_end - 1e-12) {
-    fluid.set_solids(sample_of<3>(solid.particles()));
-    const double dt = std::min({dt_max, fluid.stable_dt(), t_end - fluid.time()});
-    fluid.step(dt);
-    solid.particles().external_force[0] = fluid.exchange().force[0];
-    solid.advance(dt, static_cast<unsigned>(std::ceil(dt / solid.stable_dt())));
-    if (fluid.time() > 0.15) {
-      sum += -solid.particles().velocity[0](2) * dt;
+  while (run.time() < t_end - 1e-12) {
+    const double dt = run.step(std::min(dt_max, t_end - run.time()));
+    if (run.time() > 0.15) {
+      sum += -run.solid.particles().velocity[0](2) * dt;
       weight += dt;
     }
   }
+  const auto& solid = run.solid;
+  const auto& fluid = run.fluid;
   const auto& f = fluid.settings();
   const double d = 2.0 * solid.particles().radius[0];
   return {sum / weight,
