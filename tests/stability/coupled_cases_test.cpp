@@ -47,8 +47,8 @@ Energy energy_of(const validation::CoupledRun<D>& run) {
 }
 
 struct Bounds {
-  double worst_density = 0.0;     // largest |mean interior density error|
-  double worst_pressure = 0.0;    // Pa, largest |p|
+  double worst_density = 0.0;      // largest |mean interior density error|
+  double worst_pressure = 0.0;     // Pa, largest |p|
   double total_energy_rise = 0.0;  // J/m, largest rise of fluid + beads / depth above the start
 };
 
@@ -61,10 +61,11 @@ Bounds run_to_end(validation::CoupledRun<D>& run, double t_end, double dt_max, d
     run.step(std::min(dt_max, t_end - run.time()));
     const auto& st = run.fluid.last_stats();
     b.worst_density = std::max(b.worst_density, std::abs(st.density_error_mean));
-    for (double p : run.fluid.particles().pressure) b.worst_pressure = std::max(b.worst_pressure, std::abs(p));
+    for (double p : run.fluid.particles().pressure)
+      b.worst_pressure = std::max(b.worst_pressure, std::abs(p));
     const Energy e = energy_of(run);
-    b.total_energy_rise = std::max(
-        b.total_energy_rise, (e.fluid + e.beads / depth) - (e0.fluid + e0.beads / depth));
+    b.total_energy_rise =
+        std::max(b.total_energy_rise, (e.fluid + e.beads / depth) - (e0.fluid + e0.beads / depth));
   }
   return b;
 }
@@ -79,11 +80,11 @@ TEST(CoupledHardCases, DISABLED_BeadCloudFallsIntoStillWater) {
   const Bounds b = run_to_end(run, scene.root()["time"]["end"].as<double>(), 1e-4, 2.7e-3);
   double lowest = 1.0;
   for (const auto& x : run.solid.particles().position) lowest = std::min(lowest, x(1));
-  std::printf("bead cloud: mean density error <= %.4f, |p| <= %.0f Pa, largest rise of the total "
-              "energy %.3g J/m (beads' potential energy above the floor %.3g J/m), lowest bead "
-              "at %.4f m\n",
-              b.worst_density, b.worst_pressure, b.total_energy_rise, e0.beads_released / 2.7e-3,
-              lowest);
+  std::printf(
+      "bead cloud: mean density error <= %.4f, |p| <= %.0f Pa, largest rise of the total "
+      "energy %.3g J/m (beads' potential energy above the floor %.3g J/m), lowest bead "
+      "at %.4f m\n",
+      b.worst_density, b.worst_pressure, b.total_energy_rise, e0.beads_released / 2.7e-3, lowest);
   EXPECT_LT(lowest, water_depth) << "the beads never entered the water";
   EXPECT_LT(b.worst_density, 0.01);
   // Pressure noise bounded: single-particle spikes at the impact reach a few times rho g H
@@ -108,13 +109,15 @@ TEST(CoupledHardCases, DISABLED_DenseBedRestsUnderStillWater) {
   const Bounds b = run_to_end(run, scene.root()["time"]["end"].as<double>(), 1e-3, d);
   double drift = 0.0, fluid_speed = 0.0;
   const auto& p = run.solid.particles();
-  for (std::size_t k = 0; k < p.size(); ++k) drift = std::max(drift, (p.position[k] - start[k]).norm());
+  for (std::size_t k = 0; k < p.size(); ++k)
+    drift = std::max(drift, (p.position[k] - start[k]).norm());
   const auto& f = run.fluid.particles();
   for (std::size_t i = 0; i < f.fluid_count; ++i)
     fluid_speed = std::max(fluid_speed, (f.velocity[i] / f.porosity[i]).norm());
-  std::printf("dense bed: largest bead drift %.4f d, fluid speed %.4f m/s, mean density error "
-              "<= %.4f, |p| <= %.0f Pa\n",
-              drift / d, fluid_speed, b.worst_density, b.worst_pressure);
+  std::printf(
+      "dense bed: largest bead drift %.4f d, fluid speed %.4f m/s, mean density error "
+      "<= %.4f, |p| <= %.0f Pa\n",
+      drift / d, fluid_speed, b.worst_density, b.worst_pressure);
   EXPECT_LT(drift, 0.05 * d) << "beads creep";
   EXPECT_LT(b.worst_density, 0.01);
   EXPECT_LT(b.worst_pressure, 5.0 * 1000.0 * 9.81 * 0.05);

@@ -82,3 +82,20 @@ TEST(SettlingSphere, AkbariLawFallsFarTooFastAtHighPorosity) {
 }
 
 }  // namespace
+
+// The error of unresolved coupling against the ratio of fluid spacing to bead diameter, at
+// Re ~ 10 (docs/validation.md has the table). Printed; asserted only that it does not grow as
+// the kernel widens around the bead.
+TEST(SettlingSphere, ErrorAgainstSpacingRatio) {
+  double previous = 1e9;
+  for (const char* dx : {"0.0027", "0.003333333", "0.005"}) {
+    const Settling s =
+        settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"},
+                {"particle_spacing: 0.0027", std::string("particle_spacing: ") + dx}});
+    const double error = (s.measured - s.expected) / s.expected;
+    std::printf("Re ~ 10, dx / d = %.2f: settling speed %.4f m/s, %+.1f %%\n",
+                std::stod(dx) / 2.7e-3, s.measured, 100.0 * error);
+    EXPECT_LT(std::abs(error), std::abs(previous) + 0.02);
+    previous = error;
+  }
+}
