@@ -70,7 +70,11 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
   if (s_.viscous) terms.push_back("viscosity (Eq. 15)");
   if (s_.smagorinsky) terms.push_back("sub-particle-scale turbulence (Smagorinsky)");
   if (!s_.porous_zones.empty()) terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
-  if (interaction_) {
+  if (interaction_ && !solids_present()) {
+    terms.push_back(
+        "WARNING: fluid.interaction is set but the scene has no solids: no porosity, "
+        "drag or buoyancy is computed");
+  } else if (interaction_) {
     const auto& in = interaction_->settings();
     terms.push_back(
         "porosity from the solids (Eqs. 21-25, eps >= " + std::to_string(in.porosity_min) + ")");
@@ -166,7 +170,7 @@ void IsphSolver<D>::update_porosity() {
     p_.porosity = value;
     return;
   }
-  const bool solids = interaction_ && interaction_->solids().size() > 0;
+  const bool solids = solids_present();
   if (solids) {
     // The part of each kernel outside the tank: the boundary lattice's share (volume dx^D).
     std::vector<double> outside(n, 0.0);
@@ -303,6 +307,7 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   s_.viscous = viscous;
   steps_ = steps;
   seconds_ = {};
+  terms_ = {};
   return result;
 }
 
@@ -359,63 +364,83 @@ template <int D>
 void IsphSolver<D>::predict(double dt) {
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
   const std::size_t nf = p_.fluid_count;
+  const bool porous_medium = porous();
   predicted_.resize(p_.size());
   for (std::size_t j = nf; j < p_.size(); ++j) predicted_[j] = wall_velocity(p_.moving_wall[j]);
   if (s_.smagorinsky) {
-    // Sub-particle-scale eddy viscosity nu_t = (C_s dx)^2 sqrt(2 S:S).
-    const double cs_dx = *s_.smagorinsky * s_.spacing;
+    terms_.time("turbulence", [&] {
+      // Sub-particle-scale eddy viscosity nu_t = (C_s dx)^2 sqrt(2 S:S).
+      const double cs_dx = *s_.smagorinsky * s_.spacing;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < nf; ++i) {
-      Eigen::Matrix<double, D, D> grad = Eigen::Matrix<double, D, D>::Zero();
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        const Vec<D> vj =
-            p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
-        const double vol = p_.mass[j] / kernel_density_[j];
-        grad += vol * (vj - p_.velocity[i]) * (nbr_f_[k] * nbr_r_[k]).transpose();
+      for (std::size_t i = 0; i < nf; ++i) {
+        Eigen::Matrix<double, D, D> grad = Eigen::Matrix<double, D, D>::Zero();
+        for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+          const Vec<D> vj =
+              p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
+          const double vol = p_.mass[j] / kernel_density_[j];
+          grad += vol * (vj - p_.velocity[i]) * (nbr_f_[k] * nbr_r_[k]).transpose();
+        }
+        const Eigen::Matrix<double, D, D> strain = 0.5 * (grad + grad.transpose());
+        eddy_viscosity_[i] =
+            cs_dx * cs_dx * std::sqrt(2.0 * (strain.array() * strain.array()).sum());
       }
-      const Eigen::Matrix<double, D, D> strain = 0.5 * (grad + grad.transpose());
-      eddy_viscosity_[i] = cs_dx * cs_dx * std::sqrt(2.0 * (strain.array() * strain.array()).sum());
-    }
+    });
   }
-  const bool porous_medium = porous();
+  const bool viscous = s_.viscous || s_.smagorinsky;
+  if (viscous) {
+    terms_.time("viscosity", [&] {
+      viscous_rate_.resize(nf);
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < nf; ++i) {
+        const double eps = p_.porosity[i];
+        const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
+        const double rho_i = kernel_density_[i];
+        Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar
+        for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+          const double rho_j = kernel_density_[j];
+          const Vec<D> vj =
+              p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
+          const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
+                                     nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+          lap += coefficient * (p_.velocity[i] - vj);
+        }
+        const double nu_e =
+            ((s_.viscous ? s_.viscosity : 0.0) + eddy_viscosity_[i]) / eps;  // Eq. 8
+        viscous_rate_[i] = (eps / cr) * nu_e * lap;
+      }
+    });
+  }
   const bool reaction = !reaction_.empty();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
-    const double eps = p_.porosity[i];
-    const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
-    const double rho_i = kernel_density_[i];
+    const double cr = porous_medium ? inertia_coefficient(p_.porosity[i]) : 1.0;
     Vec<D> rate = s_.gravity / cr;  // (eps / C_r) g / eps
     // Eq. 11 through the solids: the reaction of their drag per unit fluid mass, divided by eps
     // like the pressure and gravity terms of Eq. 6 (docs/coupling.md): then a steady flow
     // through a bed has the pressure gradient of the two-fluid balance eps grad p = beta v_r,
     // i.e. Ergun's with the ergun law; taken as printed, Eq. 6 would give eps times that.
     if (reaction) rate += reaction_[i] / (cr * p_.mass[i]);
-    if (s_.viscous || s_.smagorinsky) {
-      Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        const double rho_j = kernel_density_[j];
-        const Vec<D> vj =
-            p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
-        const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
-                                   nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
-        lap += coefficient * (p_.velocity[i] - vj);
+    if (viscous) rate += viscous_rate_[i];
+    predicted_[i] = p_.velocity[i] + dt * rate;
+  }
+  if (!s_.porous_zones.empty()) {
+    terms_.time("porous_resistance", [&] {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < nf; ++i) {
+        const double eps = p_.porosity[i];
+        if (!(eps < 1.0)) continue;
+        const double cr = inertia_coefficient(eps);
+        // Eqs. 9-10, implicit: the drag of a dense medium is far stiffer than the flow.
+        const double d50 = std::max(zone_d50(p_.position[i]), 1e-12);
+        const double one_minus = 1.0 - eps;
+        const double a = s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus /
+                         (eps * eps * eps * d50 * d50);
+        const double b = s_.resistance.beta_c * one_minus / (eps * eps * eps * d50);
+        predicted_[i] /= 1.0 + dt * (eps / cr) * (a + b * p_.velocity[i].norm());
       }
-      const double nu_e = ((s_.viscous ? s_.viscosity : 0.0) + eddy_viscosity_[i]) / eps;  // Eq. 8
-      rate += (eps / cr) * nu_e * lap;
-    }
-    Vec<D> v = p_.velocity[i] + dt * rate;
-    if (!s_.porous_zones.empty() && eps < 1.0) {
-      // Eqs. 9-10, implicit: the drag of a dense medium is far stiffer than the flow.
-      const double d50 = std::max(zone_d50(p_.position[i]), 1e-12);
-      const double one_minus = 1.0 - eps;
-      const double a = s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus /
-                       (eps * eps * eps * d50 * d50);
-      const double b = s_.resistance.beta_c * one_minus / (eps * eps * eps * d50);
-      v /= 1.0 + dt * (eps / cr) * (a + b * p_.velocity[i].norm());
-    }
-    predicted_[i] = v;
+    });
   }
 }
 
@@ -425,7 +450,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
   const double rho0 = s_.density;
   const bool porous_medium = porous();
-  const bool volume_form = interaction_.has_value();
+  const bool volume_form = solids_present();
   const std::size_t n = p_.size();
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);
@@ -594,37 +619,43 @@ void IsphSolver<D>::correct(double dt) {
   }
   stats_.max_speed = max_speed;
   if (s_.shifting > 0.0) {
-    // Fickian particle shifting (Lind et al. 2012): move particles down the gradient of their
-    // kernel concentration, by A h^2 grad C per step, so that the lattice relaxes to a uniform
-    // disordered arrangement instead of buckling; at the free surface only along it.
-    const double amount = s_.shifting * kernel_.h() * kernel_.h();
-    const double limit = 0.1 * s_.spacing;
-    shift_.assign(p_.fluid_count, Vec<D>::Zero());
+    terms_.time("particle_shifting", [&] {
+      // Fickian particle shifting (Lind et al. 2012): move particles down the gradient of their
+      // kernel concentration, by A h^2 grad C per step, so that the lattice relaxes to a uniform
+      // disordered arrangement instead of buckling; at the free surface only along it.
+      const double amount = s_.shifting * kernel_.h() * kernel_.h();
+      const double limit = 0.1 * s_.spacing;
+      shift_.assign(p_.fluid_count, Vec<D>::Zero());
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < p_.fluid_count; ++i) {
-      Vec<D> grad_c = Vec<D>::Zero();
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        grad_c += p_.mass[j] / kernel_density_[j] * nbr_f_[k] * nbr_r_[k];
+      for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+        Vec<D> grad_c = Vec<D>::Zero();
+        for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+          grad_c += p_.mass[j] / kernel_density_[j] * nbr_f_[k] * nbr_r_[k];
+        }
+        Vec<D> shift = -amount * grad_c;
+        if (p_.free_surface[i] && grad_c.norm() > 0) {
+          const Vec<D> normal = grad_c.normalized();
+          shift -= shift.dot(normal) * normal;
+        }
+        if (shift.norm() > limit) shift *= limit / shift.norm();
+        shift_[i] = shift;
       }
-      Vec<D> shift = -amount * grad_c;
-      if (p_.free_surface[i] && grad_c.norm() > 0) {
-        const Vec<D> normal = grad_c.normalized();
-        shift -= shift.dot(normal) * normal;
-      }
-      if (shift.norm() > limit) shift *= limit / shift.norm();
-      shift_[i] = shift;
-    }
+    });
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {
     p_.position[i] += dt * p_.velocity[i] / p_.porosity[i];  // interstitial velocity
     if (s_.shifting > 0.0) p_.position[i] += shift_[i];
   }
-  for (std::size_t b = p_.fluid_count; b < p_.size(); ++b) {
-    const Vec<D> v = wall_velocity(p_.moving_wall[b]);
-    p_.velocity[b] = v;
-    p_.position[b] += dt * v;
+  if (!walls_.empty()) {
+    terms_.time("moving_walls", [&] {
+      for (std::size_t b = p_.fluid_count; b < p_.size(); ++b) {
+        const Vec<D> v = wall_velocity(p_.moving_wall[b]);
+        p_.velocity[b] = v;
+        p_.position[b] += dt * v;
+      }
+    });
   }
   time_ += dt;
   keep_out_of_walls();
@@ -727,9 +758,9 @@ template <int D>
 void IsphSolver<D>::step(double dt) {
   find_neighbours();
   auto t0 = Clock::now();
-  update_porosity();
+  if (porous()) terms_.time("porosity", [&] { update_porosity(); });
   update_density_and_surface();
-  update_exchange();
+  if (solids_present()) terms_.time("solid_forces", [&] { update_exchange(); });
   predict(dt);
   seconds_.other += since(t0);
   solve_pressure(dt);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cosim/common/cell_grid.hpp"
+#include "cosim/common/term_times.hpp"
 #include "cosim/isph/fluid_particles.hpp"
 #include "cosim/isph/kernel.hpp"
 #include "cosim/isph/pressure_poisson_solver.hpp"
@@ -123,6 +124,8 @@ class IsphSolver {
   std::uint64_t steps() const { return steps_; }
   const IsphStepStats& last_stats() const { return stats_; }
   const IsphPhaseSeconds& phase_seconds() const { return seconds_; }
+  // Calls and wall time of each optional physical term (absent: never evaluated).
+  const TermTimes& term_times() const { return terms_; }
   std::vector<std::string> active_terms() const;
 
   // The solids at the start of the next step (porosity, drag and buoyancy are computed from
@@ -148,7 +151,8 @@ class IsphSolver {
   void update_porosity();
   void update_exchange();
   void smooth(std::vector<double>& value) const;  // one kernel-smoothing pass
-  bool porous() const { return !s_.porous_zones.empty() || interaction_.has_value(); }
+  bool solids_present() const { return interaction_ && interaction_->solids().size() > 0; }
+  bool porous() const { return !s_.porous_zones.empty() || solids_present(); }
   void update_density_and_surface();
   void predict(double dt);
   void solve_pressure(double dt);
@@ -184,6 +188,8 @@ class IsphSolver {
   std::uint64_t steps_ = 0;
   IsphStepStats stats_;
   IsphPhaseSeconds seconds_;
+  TermTimes terms_;
+  std::vector<Vec<D>> viscous_rate_;  // scratch of predict: the viscous term per particle
 };
 
 }  // namespace cosim::isph
