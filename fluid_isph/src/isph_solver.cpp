@@ -162,6 +162,7 @@ void IsphSolver<D>::find_neighbours() {
 
 template <int D>
 void IsphSolver<D>::update_porosity() {
+  porosity_rate_.clear();
   if (!porous()) return;  // clear fluid: eps = 1 everywhere, nothing to compute
   const std::size_t n = p_.size();
   std::vector<double> value(n);
@@ -252,7 +253,7 @@ void IsphSolver<D>::smooth(std::vector<double>& value) const {
 
 template <int D>
 void IsphSolver<D>::update_exchange() {
-  if (!interaction_ || interaction_->solids().size() == 0) {
+  if (!solids_present()) {
     reaction_.clear();
     return;
   }
@@ -274,11 +275,10 @@ void IsphSolver<D>::set_solids(SolidSample<D> solids) {
 
 template <int D>
 RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double tolerance) {
-  // Projection steps with the velocities reset after each: the density-relaxation term of Eq.
-  // 20 moves the particles of a thinned lattice until their kernel density meets eps rho, while
-  // the solids stay where they are. Time does not advance.
-  // Without gravity and viscosity: only the particles' arrangement is relaxed (a stronger
-  // relaxation coefficient than the scene's overshoots and lifts the free surface).
+  // Projection steps with the velocities reset after each, without gravity and viscosity: the
+  // density-relaxation term of Eq. 20 moves the particles of a thinned lattice until their
+  // kernel density meets eps rho, while the solids stay where they are. Time does not advance.
+  // (With gravity, or with a stronger relaxation than the scene's, the free surface rises.)
   const double dt = 0.05 * std::sqrt(kernel_.h() / std::max(s_.gravity.norm(), 1e-12));
   const double time = time_;
   const std::uint64_t steps = steps_;
