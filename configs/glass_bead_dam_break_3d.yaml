@@ -4,7 +4,7 @@
 # Paper's values: beads d = 2.7 mm, 2.5 g/cm^3, e = 0.5, mu = 0.2; gate pulled up at 0.68 m/s;
 # dt = 1e-4 s; water spacing 3 mm (the paper's "3 cm").
 # ASSUMED (the paper's Fig. 2 is not available; qualitative comparison, docs/validation.md):
-# tank 0.30 m long, 0.10 m wide, 0.20 m high; column 0.06 m long across the full width behind
+# tank 0.30 m long, 0.099 m wide (33 spacings), 0.20 m high; column 0.06 m long across the full width behind
 # a 9 mm gate at x = 0.06 m; water to 0.09 m; 12000 beads poured at random into the lower 0.08
 # m (they settle before the gate opens at t = 0.1 s); contact stiffness 1000 N/m (the DEM
 # subcycles the coupling step).
@@ -12,20 +12,20 @@ dimension: 3
 gravity: [0, 0, -9.81]
 time: {end: 0.6, dt: 1.0e-4}
 geometry:
-  tank: {min: [0, 0, 0], max: [0.30, 0.10, 0.20]}
-  gate: {min: [0.060, 0.0, 0.0], max: [0.069, 0.10, 0.15], velocity: [0, 0, 0.68],
+  tank: {min: [0, 0, 0], max: [0.30, 0.099, 0.20]}
+  gate: {min: [0.060, 0.0, 0.0], max: [0.069, 0.099, 0.15], velocity: [0, 0, 0.68],
          start_time: 0.1}
 fluid:
   executable: isph
   particle_spacing: 0.003
   shifting: 0.5
   regions:
-    - {min: [0, 0, 0], max: [0.06, 0.10, 0.09]}
+    - {min: [0, 0, 0], max: [0.06, 0.099, 0.09]}
   interaction: {drag: blended, buoyancy: pressure_gradient}
 solid:
   executable: dem
   fill:
-    - {min: [0, 0, 0], max: [0.06, 0.10, 0.08], arrangement: random, count: 12000,
+    - {min: [0, 0, 0], max: [0.06, 0.099, 0.08], arrangement: random, count: 12000,
        diameter: 2.7e-3, density: 2500, seed: 7}
   contact: {stiffness: 1000, restitution: 0.5, friction: 0.2}
 coupling: {scheme: serial, timeout: 3600}  # Init relaxes the fluid around 12k beads: minutes

@@ -284,8 +284,10 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   const std::uint64_t steps = steps_;
   const bool viscous = s_.viscous;
   const Vec<D> gravity = s_.gravity;
+  const double relaxation = s_.relaxation;
   s_.gravity.setZero();
   s_.viscous = false;
+  s_.relaxation = std::max(relaxation, 0.2);
   RelaxationResult result;
   for (; result.iterations < max_iterations; ++result.iterations) {
     find_neighbours();
@@ -305,6 +307,7 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.pressure[i] = 0.0;
   s_.gravity = gravity;
   s_.viscous = viscous;
+  s_.relaxation = relaxation;
   steps_ = steps;
   seconds_ = {};
   terms_ = {};

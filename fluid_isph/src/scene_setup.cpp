@@ -234,6 +234,23 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     if ((rlo.array() < lo.array() - 1e-12).any() || (rhi.array() > hi.array() + 1e-12).any()) {
       throw IsphError(scene.location(region, key) + "the fluid region reaches outside the tank");
     }
+    // The lattice fills whole cells of dx from `min`: a region that ends at a side wall but is
+    // no whole number of cells long leaves a gap of fluid missing along that wall, which the
+    // density reads as a free surface inside the water. (Under the roof such a gap is the free
+    // surface of a full tank.)
+    for (int a = 0; a < D; ++a) {
+      const double cells = (rhi(a) - rlo(a)) / dx;
+      const double gap = (cells - std::floor(cells + 1e-9)) * dx;
+      const bool roof = s.gravity(a) < 0;
+      if (!roof && std::abs(rhi(a) - hi(a)) < 1e-12 && gap > 0.25 * dx) {
+        std::ostringstream text;
+        text << scene.location(region, key) << "the region is " << cells
+             << " particle spacings long along axis " << a << " and ends at the tank wall: the "
+             << "lattice would leave a " << gap * 1e3 << " mm gap at the wall; make its length "
+             << "a whole number of spacings (dx = " << dx << " m)";
+        throw IsphError(text.str());
+      }
+    }
     for (const auto& x : lattice<D>(rlo, rhi, dx)) {
       // A particle closer than dx/2 to the gate overlaps it (to round-off: a region may end
       // exactly at the gate face).

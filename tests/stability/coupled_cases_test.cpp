@@ -70,8 +70,8 @@ Bounds run_to_end(validation::CoupledRun<D>& run, double t_end, double dt_max, d
   return b;
 }
 
-// Not met yet (docs/validation.md): single-particle pressure spikes reach 8.2 kPa, 19 rho g H,
-// and the total energy rises at the impact by 9 % of the beads' released potential energy.
+// Not met yet (docs/validation.md): single-particle pressure spikes reach 10 kPa, 23 rho g H,
+// and the total energy rises at the impact by 8 % of the beads' released potential energy.
 TEST(CoupledHardCases, DISABLED_BeadCloudFallsIntoStillWater) {
   const auto scene = load("bead_cloud_into_water.yaml");
   validation::CoupledRun<2> run(scene);
@@ -95,8 +95,8 @@ TEST(CoupledHardCases, DISABLED_BeadCloudFallsIntoStillWater) {
   EXPECT_LT(b.total_energy_rise, 0.01 * e0.beads_released / 2.7e-3);
 }
 
-// Not met yet (docs/validation.md): the bed does not stay at rest; the fluid in it is stirred
-// from the first steps (0.2 m/s) and with dt = 1e-4 s the case blows up within 0.4 s.
+// Not met yet (docs/validation.md): the bed does not stay at rest; the fluid at its top is
+// stirred from the first steps by the density relaxation (beads drift 1.2 d in 1 s).
 TEST(CoupledHardCases, DISABLED_DenseBedRestsUnderStillWater) {
   const auto scene = load("dense_bed_at_rest.yaml");
   auto poured = dem::build_solver<2>(scene);

@@ -4,13 +4,13 @@ dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.4, dt: 1.0e-4}
 geometry:
-  tank: {min: [0, 0], max: [0.10, 0.15]}
+  tank: {min: [0, 0], max: [0.099, 0.15]}
 fluid:
   executable: isph
   particle_spacing: 0.003
   shifting: 0.5
   regions:
-    - {min: [0, 0], max: [0.10, 0.045]}
+    - {min: [0, 0], max: [0.099, 0.045]}
   interaction: {drag: blended, buoyancy: pressure_gradient}
 solid:
   executable: dem

@@ -5,17 +5,17 @@ dimension: 2
 gravity: [0, -9.81]
 time: {end: 1.0, dt: 1.0e-3}
 geometry:
-  tank: {min: [0, 0], max: [0.0324, 0.08]}
+  tank: {min: [0, 0], max: [0.033, 0.08]}
 fluid:
   executable: isph
   particle_spacing: 0.003
   shifting: 0.5
   regions:
-    - {min: [0, 0], max: [0.0324, 0.05]}
+    - {min: [0, 0], max: [0.033, 0.05]}
   interaction: {drag: blended, buoyancy: pressure_gradient}
 solid:
   executable: dem
   fill:
-    - {min: [0, 0], max: [0.0324, 0.03], arrangement: random, count: 60, diameter: 2.7e-3,
+    - {min: [0, 0], max: [0.033, 0.03], arrangement: random, count: 60, diameter: 2.7e-3,
        density: 2500, seed: 2}
   contact: {stiffness: 1000, restitution: 0.5, friction: 0.2}
