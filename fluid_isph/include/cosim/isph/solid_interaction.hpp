@@ -112,7 +112,7 @@ class SolidInteraction {
 
   // Solid volume (m^3, per unit depth in 2D) each sphere contributes to the porosity sums.
   double porosity_volume(std::size_t k) const;
-  // Sphere volume over the depth that the fluid's forces refer to (1 in 3D).
+  // Depth (m) of the slab a 2D bead stands for: the fluid receives force / depth; 1 in 3D.
   double force_depth(std::size_t k) const;
 
   // Eqs. 21-22: 1 - eps at each particle from the solids, with the kernel normalized over the
@@ -125,9 +125,10 @@ class SolidInteraction {
   Fraction solid_fraction(const FluidParticles<D>& particles,
                           const std::vector<double>& boundary_share) const;
 
-  // Eq. 23 and the forces: returns the exchange at each solid and adds the reaction on each fluid
-  // particle to `fluid_force` (N per unit depth in 2D, sized to the fluid count). `volume` holds
-  // m_j / rho_bar_j of every particle; `grid` is the cell grid of all SPH particles.
+  // Eq. 23 and the forces: returns the exchange at each solid and writes the drag's reaction on
+  // each fluid particle into `fluid_force` (N, per unit depth in 2D; sized to the fluid count).
+  // `volume` holds m_j / rho_bar_j of every particle; `grid` is the cell grid of all SPH
+  // particles. Also sets stable_dt().
   SolidExchange<D> exchange(const FluidParticles<D>& particles, const std::vector<double>& volume,
                             const CellGrid<D>& grid, std::vector<Vec<D>>& fluid_force) const;
 
