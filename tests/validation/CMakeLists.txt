@@ -1,7 +1,8 @@
 # Validation against analytic solutions and experiments; each test runs a scene of
 # configs/validation/ and states its tolerance.
 include(GoogleTest)
-add_executable(dem_validation dem/impact_test.cpp dem/incline_test.cpp dem/energy_test.cpp)
+add_executable(dem_validation dem/impact_test.cpp dem/incline_test.cpp dem/energy_test.cpp
+                              dem/pile_test.cpp)
 target_link_libraries(dem_validation PRIVATE dem_core dem_schema GTest::gtest_main)
 target_compile_definitions(dem_validation PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dem_validation TEST_PREFIX "validation.dem." DISCOVERY_TIMEOUT 30
