@@ -63,6 +63,10 @@ PartnerProcess PartnerProcess::start(const std::string& program,
     if (getppid() != parent) _exit(127);
     setpgid(0, 0);
     for (const auto& [key, value] : environment) setenv(key.c_str(), value.c_str(), 1);
+    // The partners take turns (serial scheme) or wait on each other's messages: OpenMP threads
+    // that spin while their partner computes take its cores (measured: a coupling step of the
+    // glass-bead dam break 29 % slower on 2 cores). A user's own setting is kept.
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
     execv(program.c_str(), argv.data());
     const std::string message =
         "cosim: cannot execute '" + program + "': " + std::strerror(errno) + "\n";
