@@ -28,6 +28,7 @@ find_package(ZLIB REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(cmake/SuiteSparse.cmake)
+include(cmake/Hypre.cmake)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 enable_testing()

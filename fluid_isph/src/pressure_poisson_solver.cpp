@@ -5,6 +5,8 @@
 #include <Eigen/UmfPackSupport>
 #include <sstream>
 
+#include "hypre_amg_pcg.hpp"
+
 namespace cosim::isph {
 
 PpeSolverType ppe_solver_from_name(const std::string& name) {
@@ -13,6 +15,7 @@ PpeSolverType ppe_solver_from_name(const std::string& name) {
   if (name == "cg_jacobi") return PpeSolverType::CgJacobi;
   if (name == "cg_ic") return PpeSolverType::CgIncompleteCholesky;
   if (name == "bicgstab") return PpeSolverType::BiCgStab;
+  if (name == "cg_amg") return PpeSolverType::CgAmg;
   throw std::invalid_argument("unknown PPE solver '" + name + "'");
 }
 
@@ -28,8 +31,14 @@ std::string ppe_solver_name(PpeSolverType type) {
       return "cg_ic";
     case PpeSolverType::BiCgStab:
       return "bicgstab";
+    case PpeSolverType::CgAmg:
+      return "cg_amg";
   }
   return "?";
+}
+
+bool ppe_solver_available(PpeSolverType type) {
+  return type != PpeSolverType::CgAmg || hypre_available();
 }
 
 struct PressurePoissonSolver::Impl {
@@ -39,6 +48,7 @@ struct PressurePoissonSolver::Impl {
   Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper> cg_jacobi;
   Eigen::ConjugateGradient<ColMatrix, Eigen::Lower, Eigen::IncompleteCholesky<double>> cg_ic;
   Eigen::BiCGSTAB<SparseMatrix> bicgstab;
+  std::unique_ptr<HypreAmgPcg> cg_amg;  // made on first use: it starts MPI
 };
 
 PressurePoissonSolver::PressurePoissonSolver(PpeSolverType type, double tolerance,
@@ -101,6 +111,13 @@ PpeResult PressurePoissonSolver::solve(const SparseMatrix& a, const Eigen::Vecto
     case PpeSolverType::BiCgStab:
       iterative(impl_->bicgstab);
       break;
+    case PpeSolverType::CgAmg: {
+      if (!impl_->cg_amg)
+        impl_->cg_amg = std::make_unique<HypreAmgPcg>(tolerance_, max_iterations_);
+      const AmgPcgResult amg = impl_->cg_amg->solve(a, b, x);
+      result.iterations = amg.iterations;
+      break;
+    }
   }
   const double norm_b = b.norm();
   result.residual =

@@ -82,10 +82,11 @@ scene::Key fluid_section_schema() {
       Key::section(
           "ppe",
           {
-              Key::choice("solver", {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab"})
+              Key::choice("solver",
+                          {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab", "cg_amg"})
                   .fallback("cg_ic")
                   .meaning("pressure Poisson solver: SuiteSparse direct (cholmod, "
-                           "umfpack) or Eigen iterative"),
+                           "umfpack), Eigen iterative, or CG with hypre's BoomerAMG (cg_amg)"),
               Key::number("tolerance")
                   .above(0)
                   .fallback("1e-8")

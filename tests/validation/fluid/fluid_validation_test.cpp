@@ -35,7 +35,7 @@ void run_to(IsphSolver<2>& solver, double t_end, double dt_max) {
 // column, 30 steps of 2 ms).
 TEST(Ppe, SolversAgree) {
   std::vector<std::vector<double>> pressures;
-  for (const char* solver : {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab"}) {
+  for (const char* solver : {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab", "cg_amg"}) {
     const auto scene = cosim::validation::load_config(
         "isph_hydrostatic.yaml", schema(),
         {{"particle_spacing: 0.005",

@@ -11,10 +11,19 @@ namespace cosim::isph {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-enum class PpeSolverType { Cholmod, Umfpack, CgJacobi, CgIncompleteCholesky, BiCgStab };
+enum class PpeSolverType {
+  Cholmod,
+  Umfpack,
+  CgJacobi,
+  CgIncompleteCholesky,
+  BiCgStab,
+  CgAmg,  // CG preconditioned by hypre BoomerAMG
+};
 
 PpeSolverType ppe_solver_from_name(const std::string& name);
 std::string ppe_solver_name(PpeSolverType type);
+// False only for cg_amg in a build without hypre.
+bool ppe_solver_available(PpeSolverType type);
 
 struct PpeResult {
   int iterations = 0;     // 1 for direct solvers

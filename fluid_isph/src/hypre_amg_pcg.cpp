@@ -1,0 +1,165 @@
+#include "hypre_amg_pcg.hpp"
+
+#include <cstdlib>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+#ifdef COSIM_WITH_HYPRE
+#include <HYPRE.h>
+#include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
+#endif
+
+namespace cosim::isph {
+
+#ifdef COSIM_WITH_HYPRE
+
+namespace {
+
+void finalize_mpi() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (finalized) return;
+  HYPRE_Finalize();
+  MPI_Finalize();
+}
+
+// MPI may be started once per process; a host that started it itself (an MPI-aware caller)
+// keeps ownership of it.
+void ensure_mpi() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    int initialized = 0;
+    MPI_Initialized(&initialized);
+    if (!initialized) {
+      int provided = 0;
+      if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+        throw std::runtime_error("cg_amg: MPI (needed by hypre) could not be initialized");
+      std::atexit(finalize_mpi);
+    }
+    HYPRE_Init();
+  });
+}
+
+}  // namespace
+
+bool hypre_available() {
+  return true;
+}
+
+struct HypreAmgPcg::Impl {
+  double tolerance;
+  int max_iterations;
+};
+
+HypreAmgPcg::HypreAmgPcg(double tolerance, int max_iterations)
+    : impl_(std::make_unique<Impl>(Impl{tolerance, max_iterations})) {
+  ensure_mpi();
+}
+
+HypreAmgPcg::~HypreAmgPcg() = default;
+
+AmgPcgResult HypreAmgPcg::solve(const Eigen::SparseMatrix<double, Eigen::RowMajor>& a,
+                                const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  const HYPRE_BigInt n = static_cast<HYPRE_BigInt>(a.rows());
+  MPI_Comm comm = MPI_COMM_SELF;
+
+  // The matrix changes every step, so the hierarchy is rebuilt with it; hypre copies the rows.
+  HYPRE_IJMatrix ij_a = nullptr;
+  HYPRE_IJMatrixCreate(comm, 0, n - 1, 0, n - 1, &ij_a);
+  HYPRE_IJMatrixSetObjectType(ij_a, HYPRE_PARCSR);
+  std::vector<HYPRE_Int> row_sizes(static_cast<std::size_t>(n));
+  for (HYPRE_BigInt i = 0; i < n; ++i)
+    row_sizes[static_cast<std::size_t>(i)] =
+        static_cast<HYPRE_Int>(a.outerIndexPtr()[i + 1] - a.outerIndexPtr()[i]);
+  HYPRE_IJMatrixSetRowSizes(ij_a, row_sizes.data());
+  HYPRE_IJMatrixInitialize(ij_a);
+  std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(n));
+  std::iota(rows.begin(), rows.end(), HYPRE_BigInt{0});
+  std::vector<HYPRE_BigInt> cols(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+  HYPRE_IJMatrixSetValues(ij_a, static_cast<HYPRE_Int>(n), row_sizes.data(), rows.data(),
+                          cols.data(), a.valuePtr());
+  HYPRE_IJMatrixAssemble(ij_a);
+  HYPRE_ParCSRMatrix par_a = nullptr;
+  HYPRE_IJMatrixGetObject(ij_a, reinterpret_cast<void**>(&par_a));
+
+  auto make_vector = [&](const double* values) {
+    HYPRE_IJVector v = nullptr;
+    HYPRE_IJVectorCreate(comm, 0, n - 1, &v);
+    HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(v);
+    HYPRE_IJVectorSetValues(v, static_cast<HYPRE_Int>(n), rows.data(), values);
+    HYPRE_IJVectorAssemble(v);
+    return v;
+  };
+  HYPRE_IJVector ij_b = make_vector(b.data());
+  HYPRE_IJVector ij_x = make_vector(x.data());
+  HYPRE_ParVector par_b = nullptr;
+  HYPRE_ParVector par_x = nullptr;
+  HYPRE_IJVectorGetObject(ij_b, reinterpret_cast<void**>(&par_b));
+  HYPRE_IJVectorGetObject(ij_x, reinterpret_cast<void**>(&par_x));
+
+  HYPRE_Solver pcg = nullptr;
+  HYPRE_Solver amg = nullptr;
+  HYPRE_ParCSRPCGCreate(comm, &pcg);
+  HYPRE_PCGSetTol(pcg, impl_->tolerance);
+  HYPRE_PCGSetMaxIter(pcg, impl_->max_iterations);
+  HYPRE_PCGSetTwoNorm(pcg, 1);  // |r| / |b| like the Eigen solvers
+  HYPRE_BoomerAMGCreate(&amg);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);  // a preconditioner: one V-cycle per CG iteration
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS: cheap setup, the usual choice in 3D
+  HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i, the partner of HMIS
+  HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+  HYPRE_BoomerAMGSetRelaxType(amg, 6);  // symmetric Gauss-Seidel keeps the cycle symmetric
+  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+  HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
+  HYPRE_ParCSRPCGSetup(pcg, par_a, par_b, par_x);
+  HYPRE_ParCSRPCGSolve(pcg, par_a, par_b, par_x);
+
+  AmgPcgResult result;
+  HYPRE_Int iterations = 0;
+  HYPRE_PCGGetNumIterations(pcg, &iterations);
+  HYPRE_Int converged = 0;
+  HYPRE_PCGGetConverged(pcg, &converged);
+  result.iterations = static_cast<int>(iterations);
+  result.converged = converged != 0;
+  HYPRE_IJVectorGetValues(ij_x, static_cast<HYPRE_Int>(n), rows.data(), x.data());
+  HYPRE_ClearAllErrors();  // a non-converged solve sets hypre's error flag; the caller reports
+
+  HYPRE_BoomerAMGDestroy(amg);
+  HYPRE_ParCSRPCGDestroy(pcg);
+  HYPRE_IJVectorDestroy(ij_x);
+  HYPRE_IJVectorDestroy(ij_b);
+  HYPRE_IJMatrixDestroy(ij_a);
+  return result;
+}
+
+#else
+
+bool hypre_available() {
+  return false;
+}
+
+struct HypreAmgPcg::Impl {};
+
+HypreAmgPcg::HypreAmgPcg(double, int) {
+  throw std::runtime_error(
+      "PPE solver 'cg_amg' needs hypre, and this build has none: install libhypre-dev "
+      "(scripts/setup does) and rebuild, or choose cg_ic or cholmod");
+}
+
+HypreAmgPcg::~HypreAmgPcg() = default;
+
+AmgPcgResult HypreAmgPcg::solve(const Eigen::SparseMatrix<double, Eigen::RowMajor>&,
+                                const Eigen::VectorXd&, Eigen::VectorXd&) {
+  return {};
+}
+
+#endif
+
+}  // namespace cosim::isph
