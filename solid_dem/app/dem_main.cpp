@@ -56,6 +56,7 @@ class SessionD : public protocol::PartnerSession {
       if constexpr (D == 3) p.external_force[i](2) = f.fz(k);
     }
     const PhaseSeconds before = solver_.phase_seconds();
+    const TermTimes terms_before = solver_.term_evaluations();
     try {
       solver_.advance(request.dt(), request.subcycles());
     } catch (const DemError& e) {
@@ -80,6 +81,12 @@ class SessionD : public protocol::PartnerSession {
     stat("seconds_neighbours", after.neighbours - before.neighbours);
     stat("seconds_contacts", after.contacts - before.contacts);
     stat("seconds_integration", after.integration - before.integration);
+    // Evaluations of each term this step (contacts, particles or wall checks; only the terms
+    // the scene switches on appear).
+    for (const auto& term : solver_.enabled_terms()) {
+      const auto calls = solver_.term_evaluations().calls(term) - terms_before.calls(term);
+      protocol::add_stat(reply, ("term_evaluations." + term).c_str(), static_cast<double>(calls));
+    }
     reply.set_compute_seconds(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return reply;

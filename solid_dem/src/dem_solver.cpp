@@ -154,6 +154,19 @@ std::vector<std::string> DemSolver<D>::active_terms() const {
 }
 
 template <int D>
+std::vector<std::string> DemSolver<D>::enabled_terms() const {
+  std::vector<std::string> terms;
+  const auto& law = settings_.contact;
+  if (law) terms.push_back("normal_contact");
+  if (law && law->friction > 0) terms.push_back("friction");
+  if (law && settings_.rotation && law->rolling_friction > 0) terms.push_back("rolling_resistance");
+  if (settings_.rotation) terms.push_back("rotation");
+  if (settings_.buoyancy && settings_.gravity.norm() > 0) terms.push_back("buoyancy");
+  if (law && !walls_.boxes.empty()) terms.push_back("moving_walls");
+  return terms;
+}
+
+template <int D>
 void DemSolver<D>::compute_forces(double h) {
   auto t0 = Clock::now();
   const std::size_t n = p_.size();
@@ -205,7 +218,9 @@ void DemSolver<D>::compute_forces(double h) {
   pair_torque_i_.resize(pairs);
   pair_torque_j_.resize(pairs);
   pair_active_.assign(pairs, 0);
-#pragma omp parallel for schedule(static)
+  const bool rolling = contacts && rotation && law.rolling_friction > 0.0;
+  std::uint64_t normal_calls = 0, friction_calls = 0, rolling_calls = 0;
+#pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls)
   for (std::size_t i = 0; i < n; ++i) {
     auto& next = next_history_[i];
     next.clear();
@@ -243,6 +258,9 @@ void DemSolver<D>::compute_forces(double h) {
       }
       const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, reduced, v_rel, arm_i,
                                       w_rel, ri * p_.radius[j] / reach, spring, h, verlet_h);
+      ++normal_calls;
+      if (spring != nullptr) ++friction_calls;
+      if (rolling) ++rolling_calls;
       pair_force_[k] = r.force;
       pair_torque_i_[k] = r.torque;
       // The partner: the negated force, and the moment of the negated tangential force about
@@ -253,11 +271,15 @@ void DemSolver<D>::compute_forces(double h) {
     }
   }
 
-#pragma omp parallel for schedule(static)
+  const bool buoyancy = settings_.buoyancy && g_norm > 0.0;
+  std::uint64_t buoyancy_calls = 0, moving_wall_calls = 0;
+#pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls, \
+                                                        buoyancy_calls, moving_wall_calls)
   for (std::size_t i = 0; i < n; ++i) {
     Vec<D> f = p_.mass[i] * g;
     Spin<D> torque = Spin<D>::Zero();
-    if (settings_.buoyancy && g_norm > 0.0) {
+    if (buoyancy) {
+      ++buoyancy_calls;
       const Vec<D> up = -g / g_norm;
       const double depth =
           settings_.buoyancy->surface_height - (p_.position[i].dot(up) - p_.radius[i]);
@@ -297,6 +319,9 @@ void DemSolver<D>::compute_forces(double h) {
         }
         const auto r = contact_force<D>(law, damping, rotation, c.normal, c.overlap, p_.mass[i],
                                         v_rel, arm, w_rel, ri, spring, h, verlet_h);
+        ++normal_calls;
+        if (spring != nullptr) ++friction_calls;
+        if (rolling) ++rolling_calls;
         f += r.force;
         torque += r.torque;
       };
@@ -306,6 +331,7 @@ void DemSolver<D>::compute_forces(double h) {
         ++wall_index;
       }
       for (const auto& box : walls_.boxes) {
+        ++moving_wall_calls;
         if (box.touch(xi_pos, ri, t, c, skin)) wall(c);
         ++wall_index;
       }
@@ -314,6 +340,11 @@ void DemSolver<D>::compute_forces(double h) {
     p_.torque[i] = torque;
   }
   std::swap(history_, next_history_);
+  terms_.count("normal_contact", normal_calls);
+  terms_.count("friction", friction_calls);
+  terms_.count("rolling_resistance", rolling_calls);
+  terms_.count("buoyancy", buoyancy_calls);
+  terms_.count("moving_walls", moving_wall_calls);
   forces_valid_ = true;
   seconds_.contacts += since(t0);
 }
@@ -374,6 +405,7 @@ void DemSolver<D>::kick(double h) {
     p_.velocity[i] += (h / p_.mass[i]) * (p_.force[i] + p_.external_force[i]);
     if (rotation) p_.angular_velocity[i] += (h / p_.inertia[i]) * p_.torque[i];  // Eq. 27
   }
+  if (rotation) terms_.count("rotation", n);
 }
 
 template <int D>

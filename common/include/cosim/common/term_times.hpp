@@ -28,6 +28,12 @@ class TermTimes {
     e.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
+  // Adds `calls` evaluations of `term` that were done inside a fused loop, where timing each
+  // term apart would cost more than the term (the DEM's per-contact terms).
+  void count(std::string_view term, std::uint64_t calls) {
+    if (calls > 0) entry(term).calls += calls;
+  }
+
   std::uint64_t calls(std::string_view term) const {
     for (const auto& e : entries_)
       if (e.name == term) return e.calls;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cosim/common/cell_grid.hpp"
+#include "cosim/common/term_times.hpp"
 #include "cosim/dem/contact_law.hpp"
 #include "cosim/dem/particle_store.hpp"
 #include "cosim/dem/walls.hpp"
@@ -99,6 +100,11 @@ class DemSolver {
   ContactSummary contact_summary() const;
   EnergySummary energy() const;
   std::vector<std::string> active_terms() const;
+  // Evaluations of each physical term (contacts, particles or wall checks it was computed
+  // for): a term the settings leave out stays at zero.
+  const TermTimes& term_evaluations() const { return terms_; }
+  // The terms the settings switch on, by their names in term_evaluations().
+  std::vector<std::string> enabled_terms() const;
   const std::vector<std::vector<HistoryEntry<D>>>& history() const { return history_; }
 
   void write_state(io::StateWriter& file) const;
@@ -133,6 +139,7 @@ class DemSolver {
   bool forces_valid_ = false;
   double max_radius_ = 0.0;
   PhaseSeconds seconds_;
+  TermTimes terms_;
 };
 
 }  // namespace cosim::dem
