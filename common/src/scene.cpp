@@ -214,7 +214,55 @@ class Validator {
   int dimension_;
 };
 
+bool is_flat_list(const YAML::Node& node) {
+  if (!node.IsSequence()) return false;
+  for (const auto& item : node)
+    if (!item.IsScalar()) return false;
+  return true;
+}
+
+// `given` is the same place in the file as written; a key the file leaves out is written on one
+// line (a default section in flow style) and marked.
+void emit_settings(YAML::Emitter& out, const YAML::Node& resolved, const YAML::Node& given,
+                   bool in_file) {
+  if (resolved.IsMap() && resolved.size() == 0) {
+    out << YAML::Flow << YAML::BeginMap << YAML::EndMap;
+  } else if (resolved.IsMap()) {
+    out << YAML::Block << YAML::BeginMap;
+    for (const auto& entry : resolved) {
+      const std::string key = entry.first.as<std::string>();
+      const bool child_in_file = in_file && given.IsMap() && static_cast<bool>(given[key]);
+      out << YAML::Key << key << YAML::Value;
+      if (child_in_file) {
+        emit_settings(out, entry.second, given[key], true);
+      } else {
+        out << YAML::Flow << entry.second;
+        if (in_file) out << YAML::Comment("default");
+      }
+    }
+    out << YAML::EndMap;
+  } else if (is_flat_list(resolved)) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (const auto& item : resolved) out << item;
+    out << YAML::EndSeq;
+  } else if (resolved.IsSequence()) {
+    out << YAML::Block << YAML::BeginSeq;
+    for (std::size_t k = 0; k < resolved.size(); ++k)
+      emit_settings(out, resolved[k], given[k], true);
+    out << YAML::EndSeq;
+  } else {
+    out << resolved;
+  }
+}
+
 }  // namespace
+
+std::string Scene::settings_yaml() const {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  emit_settings(out, root_, YAML::Load(text_), true);
+  return std::string(out.c_str()) + "\n";
+}
 
 SceneError::SceneError(std::vector<SceneIssue> issues)
     : std::runtime_error([&] {

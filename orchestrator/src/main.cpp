@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   std::string restart;
   std::uint64_t stop_at_step = 0;
   bool reference = false;
+  bool print_settings = false;
   app.add_option("scene", options.scene_path, "scene file (YAML)");
   app.add_option("--restart", restart,
                  "resume from a checkpoint manifest (checkpoints/latest.yaml)");
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_flag("--overwrite", options.overwrite,
                "replace the output of a previous run in the run folder");
   app.add_flag("--scene-reference", reference, "print the scene reference (Markdown) and exit");
+  app.add_flag("--print-settings", print_settings,
+               "print every setting of the scene, defaults marked, and exit");
   app.add_flag_callback("--version", [] {
     std::cout << "cosim " << COSIM_VERSION << '\n';
     std::exit(0);
@@ -31,6 +34,13 @@ int main(int argc, char** argv) {
                  "enforces. Units are SI.\n"
               << cosim::scene::reference_markdown(cosim::orchestrator::full_scene_schema());
     return 0;
+  }
+  if (print_settings) {
+    if (options.scene_path.empty()) {
+      std::cerr << "cosim: --print-settings needs a scene file\n";
+      return cosim::orchestrator::kRunFailed;
+    }
+    return cosim::orchestrator::print_settings(options.scene_path);
   }
   if (!restart.empty()) options.restart_manifest = restart;
   if (stop_at_step > 0) options.stop_at_step = stop_at_step;

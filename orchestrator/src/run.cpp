@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <optional>
 #include <random>
@@ -644,6 +645,12 @@ int run_unguarded(const RunOptions& options) {
   setup_logging(run_dir + "/cosim.log");
   spdlog::info("cosim {}: scene {} ({}D), run folder {}", COSIM_VERSION, scene_path,
                scene->dimension(), run_dir);
+  {
+    std::ofstream settings(run_dir + "/settings.yaml");
+    settings << "# Every setting of this run; '# default' marks what the scene left out.\n"
+             << scene->settings_yaml();
+    spdlog::info("every setting, defaults marked: {}/settings.yaml", run_dir);
+  }
 
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
@@ -682,5 +689,15 @@ int run_unguarded(const RunOptions& options) {
 }
 
 }  // namespace
+
+int print_settings(const std::string& scene_path) {
+  try {
+    std::cout << scene::Scene::load(scene_path, full_scene_schema()).settings_yaml();
+    return kRunDone;
+  } catch (const scene::SceneError& e) {
+    for (const auto& issue : e.issues()) std::cerr << issue.format() << '\n';
+    return kRunBadScene;
+  }
+}
 
 }  // namespace cosim::orchestrator

@@ -167,3 +167,34 @@ TEST(Scene, ReferenceDocumentIsUpToDate) {
       << "docs/scenes.md is out of date: regenerate it with `build/bin/cosim --scene-reference "
          "> docs/scenes.md`";
 }
+
+// Equal trees of values, whatever their YAML style (flow or block).
+bool same_values(const YAML::Node& a, const YAML::Node& b) {
+  if (a.Type() != b.Type() || a.size() != b.size()) return false;
+  if (a.IsScalar()) return a.Scalar() == b.Scalar();
+  if (a.IsSequence()) {
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (!same_values(a[k], b[k])) return false;
+    return true;
+  }
+  for (const auto& entry : a) {
+    const std::string key = entry.first.as<std::string>();
+    if (!b[key] || !same_values(entry.second, b[key])) return false;
+  }
+  return true;
+}
+
+// The settings the run prints: the file's values as written, every default filled in and
+// marked, and parsing them again gives the same scene.
+TEST(Scene, SettingsListEveryDefaultMarked) {
+  const Scene scene = parse(kValid);
+  const std::string settings = scene.settings_yaml();
+  EXPECT_NE(settings.find("  density: 1000\n"), std::string::npos) << settings;
+  EXPECT_NE(settings.find("  kinematic_viscosity: 1e-6  # default\n"), std::string::npos)
+      << settings;
+  EXPECT_NE(settings.find("\ncoupling: {scheme: serial, "), std::string::npos) << settings;
+  EXPECT_NE(settings.find("max_message_bytes: 2147483648}  # default\n"), std::string::npos)
+      << settings;
+  EXPECT_EQ(settings.find("end: 0.1  # default"), std::string::npos) << settings;
+  EXPECT_TRUE(same_values(parse(settings).root(), scene.root())) << settings;
+}

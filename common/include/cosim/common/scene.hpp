@@ -37,6 +37,10 @@ class Scene {
   // "file:line:column: key 'KEY': " for an error about `node`.
   std::string location(const YAML::Node& node, const std::string& key) const;
 
+  // Every setting the run uses, as YAML: the scene's own values and, marked "# default", the
+  // defaults of the keys it left out (the schema is the one place defaults are written).
+  std::string settings_yaml() const;
+
  private:
   YAML::Node root_;
   std::string path_;

@@ -34,4 +34,8 @@ scene::Key full_scene_schema();
 
 int run(const RunOptions& options);
 
+// Prints every setting of the scene, defaults marked (what the run folder's settings.yaml will
+// hold); a refused scene prints its problems and returns kRunBadScene.
+int print_settings(const std::string& scene_path);
+
 }  // namespace cosim::orchestrator
