@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ISPH cost against size: the dam break of configs/validation/isph_dam_break.yaml at
-# ~40k and ~160k particles in 2D and ~100k in 3D, 20 steps each, on 1 and 2 threads.
+# ~40k and ~160k particles in 2D and 125k in 3D, 20 steps each, on 1 and 2 threads.
 # Prints particle-steps per second, the share of neighbour search, PPE assembly, PPE solve
 # and the rest, and the CG iterations; writes bench/results/fluid_scaling.csv.
 set -euo pipefail
@@ -40,9 +40,9 @@ YAML
 }
 scene dam2d_40k 2 0.000707
 scene dam2d_160k 2 0.000354
-scene dam3d_100k 3 0.00215
+scene dam3d_125k 3 0.002  # whole spacings across the tank's depth (0.05 m)
 for threads in 1 2; do
-  for name in dam2d_40k dam2d_160k dam3d_100k; do
+  for name in dam2d_40k dam2d_160k dam3d_125k; do
     OMP_NUM_THREADS=$threads "$root/build/bin/cosim" "$out/$name.yaml" --output "$out/${name}_t$threads" >/dev/null 2>&1
   done
 done

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # PPE cost against size, per solver: the 2D dam break of bench/fluid_scaling at about 10k, 40k
-# and 160k particles (N to 16N) and a 3D one at about 25k and 100k, STEPS steps each (default
+# and 160k particles (N to 16N) and a 3D one at 8k and 64k (N to 8N), STEPS steps each (default
 # 10) on one thread, with cg_ic (Eigen's incomplete-Cholesky CG, the default), cg_amg (CG with
 # hypre BoomerAMG) and cholmod (direct). Prints CG iterations and PPE solve seconds per step
 # against the unknowns; writes bench/results/ppe_solvers.csv.
@@ -11,15 +11,15 @@ out="$root/bench/results/ppe_solvers"
 mkdir -p "$out"
 steps=${STEPS:-10}
 solvers=${SOLVERS:-"cg_ic cg_amg cholmod"}
-sizes=${SIZES:-"2d_10k 2d_40k 2d_160k 3d_25k 3d_100k"}
+sizes=${SIZES:-"2d_10k 2d_40k 2d_160k 3d_8k 3d_64k"}
 scene() {  # name solver
   local size=$1 solver=$2 dx dim
   case $size in
     2d_10k) dim=2 dx=0.001414 ;;
     2d_40k) dim=2 dx=0.000707 ;;
     2d_160k) dim=2 dx=0.000354 ;;
-    3d_25k) dim=3 dx=0.00341 ;;
-    3d_100k) dim=3 dx=0.00215 ;;
+    3d_8k) dim=3 dx=0.005 ;;  # the region must be whole spacings across the tank's depth
+    3d_64k) dim=3 dx=0.0025 ;;
   esac
   local end
   end=$(/usr/bin/python3 -c "print($steps * 2e-4)")
@@ -35,6 +35,7 @@ fluid:
   particle_spacing: $dx
   regions: [{min: [0, 0], max: [0.1, 0.2]}]
   ppe: {solver: $solver, tolerance: 1.0e-6, max_iterations: 5000}
+coupling: {timeout: 600}  # a direct 3D solve at 64k takes about a minute
 output: {progress: off}
 YAML
   else
@@ -49,6 +50,7 @@ fluid:
   particle_spacing: $dx
   regions: [{min: [0, 0, 0], max: [0.1, 0.05, 0.2]}]
   ppe: {solver: $solver, tolerance: 1.0e-6, max_iterations: 5000}
+coupling: {timeout: 600}  # a direct 3D solve at 64k takes about a minute
 output: {progress: off}
 YAML
   fi

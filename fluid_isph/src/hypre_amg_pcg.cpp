@@ -115,6 +115,10 @@ AmgPcgResult HypreAmgPcg::solve(const Eigen::SparseMatrix<double, Eigen::RowMajo
   HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
   HYPRE_BoomerAMGSetRelaxType(amg, 6);  // symmetric Gauss-Seidel keeps the cycle symmetric
   HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+  // Aggressive coarsening on the first level: the SPH Laplacian has 20-100 entries per row,
+  // and a standard first coarse level keeps too many of them (bench/ppe_solvers: the 3D solve
+  // at 70k unknowns 0.98 s -> 0.47 s, 2D at 159k 0.29 s -> 0.21 s, for 2-3 more CG iterations).
+  HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
   HYPRE_BoomerAMGSetPrintLevel(amg, 0);
   HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                       reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);

@@ -1,0 +1,341 @@
+#!/usr/bin/python3
+"""What accuracy costs in time: sweeps of the numerical knobs on cases with a known answer.
+
+Each run is a real `cosim` run of a scene in configs/ with one knob changed (the scene is
+written next to its run folder). For every run the error against the reference, the wall time,
+the simulated time and the peak resident memory of the largest process are recorded in one CSV
+(cost_s: wall seconds of the time stepping, the sum of metrics.csv's wall_step, so start-up is
+left out; wall_s: the whole run)
+(bench/results/accuracy_cost.csv); `scripts/plot pareto` draws error against wall time with the
+Pareto front of each case, and docs/accuracy-cost.md reads the table.
+
+Cases and their references:
+  hydrostatic      RMS interior pressure error at 2 s / (rho g H)      analytic rho g h
+  dam_break        mean |x_front / x_MM - 1| at T = 1.22, 2.00, 2.55   Martin & Moyce (1952)
+  settling         |v_terminal / v_SN - 1| (3D, Re about 100)           Schiller-Naumann sphere
+  restitution      |e_measured / e - 1| (bead on a wall, e = 0.5)       the scene's e
+  glass_bead       RMS gap of water and bead fronts to the finest run   self-convergence
+Knobs: particle spacing, dt and CFL number, PPE solver and tolerance, kernel and h/dx, drag
+law, coupling scheme, DEM steps per contact and integrator.
+The packed bed (Ergun) is not swept: its bed is moved kinematically by the in-process test
+(validation.coupled.PackedBed), which no scene can express, and the model misses it by +55 %
+at every setting tried (docs/validation.md).
+
+  bench/accuracy_cost/run.py --quick        about 10 minutes on 2 cores
+  bench/accuracy_cost/run.py                the full sweep (docs/accuracy-cost.md: run time)
+  bench/accuracy_cost/run.py --cases dam_break,settling
+"""
+import argparse
+import copy
+import csv
+import math
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+import yaml
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import run_frames  # noqa: E402
+
+COSIM = os.path.join(ROOT, "build", "bin", "cosim")
+G = 9.81
+
+
+def set_key(tree, dotted, value):
+    """Sets tree[a][b][c] for 'a.b.c', creating the sections that are missing."""
+    keys = dotted.split(".")
+    node = tree
+    for k in keys[:-1]:
+        node = node.setdefault(k, {})
+    node[keys[-1]] = value
+
+
+def run_scene(base, overrides, folder):
+    """Runs cosim on `base` with `overrides`; returns (wall s, peak RSS MiB, steps)."""
+    with open(os.path.join(ROOT, base)) as f:
+        scene = yaml.safe_load(f)
+    scene = copy.deepcopy(scene)
+    scene.setdefault("output", {})["progress"] = "off"
+    scene.pop("checkpoint", None)
+    for k, v in overrides.items():
+        set_key(scene, k, v)
+    os.makedirs(os.path.dirname(folder), exist_ok=True)
+    scene_path = folder + ".yaml"
+    with open(scene_path, "w") as f:
+        yaml.safe_dump(scene, f, sort_keys=False)
+    start = time.monotonic()
+    log = open(folder + ".log", "w")
+    proc = subprocess.Popen([COSIM, scene_path, "--output", folder, "--overwrite"], stdout=log,
+                            stderr=subprocess.STDOUT)
+    # wait4's usage covers the child and the partners it waited for: ru_maxrss is the peak of
+    # the largest of them.
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.monotonic() - start
+    log.close()
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise RuntimeError("run failed: %s (see %s.log)" % (scene_path, folder))
+    metrics = np.genfromtxt(os.path.join(folder, "metrics.csv"), delimiter=",", names=True)
+    metrics = np.atleast_1d(metrics)
+    stepping = float(np.sum(metrics["wall_step"]))
+    return wall, stepping, usage.ru_maxrss / 1024.0, len(metrics), scene
+
+
+# --- errors against the references ------------------------------------------------------------
+
+def hydrostatic_error(run, scene):
+    _, path = run_frames.frames(run, "fluid")[-1]
+    x, fields, keep = run_frames.read_frame(path)
+    interior = keep & (fields["free_surface"] == 0)
+    depth = 0.2
+    rho = scene["fluid"].get("density", 1000.0)
+    exact = rho * G * (depth - x[interior, 1])
+    return float(np.sqrt(np.mean((fields["pressure"][interior] - exact) ** 2)) / (rho * G * depth))
+
+
+def martin_moyce():
+    rows = np.genfromtxt(os.path.join(ROOT, "tests", "validation", "data", "martin_moyce_1952.csv"),
+                         delimiter=",", comments="#", names=True)
+    sel = (rows["a_inch"] == 2.25) & (rows["T"] >= 1.0) & (rows["T"] <= 3.0)
+    return rows["T"][sel], rows["Z"][sel]
+
+
+def dam_break_error(run, scene):
+    a = 0.1
+    dx = scene["fluid"]["particle_spacing"]
+    series = []
+    for t, path in run_frames.frames(run, "fluid"):
+        x, _, keep = run_frames.read_frame(path)
+        series.append((t * math.sqrt(2 * G / a), (x[keep, 0].max() + 0.5 * dx) / a))
+    series = np.array(series)
+    t_ref, z_ref = martin_moyce()
+    z = np.interp(t_ref, series[:, 0], series[:, 1])
+    return float(np.mean(np.abs(z / z_ref - 1.0)))
+
+
+def schiller_naumann_terminal_speed(d, rho_s, rho_f, nu):
+    weight = (rho_s - rho_f) * math.pi / 6 * d**3 * G
+    lo, hi = 0.0, 10.0
+    for _ in range(200):
+        v = 0.5 * (lo + hi)
+        re = v * d / nu
+        drag = 3 * math.pi * rho_f * nu * d * v * (1 + 0.15 * re**0.687)
+        lo, hi = (v, hi) if drag < weight else (lo, v)
+    return 0.5 * (lo + hi)
+
+
+def settling_error(run, scene):
+    bead = scene["solid"]["particles"][0]
+    v_exact = schiller_naumann_terminal_speed(bead["diameter"], bead["density"],
+                                              scene["fluid"].get("density", 1000.0),
+                                              scene["fluid"]["kinematic_viscosity"])
+    rows = []
+    for t, path in run_frames.frames(run, "solid"):
+        if t >= 0.15 - 1e-9:
+            x, _, _ = run_frames.read_frame(path)
+            rows.append((t, x[0, -1]))
+    rows = np.array(rows)
+    speed = -np.polyfit(rows[:, 0], rows[:, 1], 1)[0]
+    return abs(speed / v_exact - 1.0)
+
+
+def restitution_error(run, scene):
+    first = run_frames.frames(run, "solid")
+    _, f0 = first[0]
+    _, f1 = first[-1]
+    _, v0, _ = run_frames.read_frame(f0)
+    _, v1, _ = run_frames.read_frame(f1)
+    e = abs(v1["velocity"][0, 0]) / abs(v0["velocity"][0, 0])
+    return abs(e / scene["solid"]["contact"]["restitution"] - 1.0)
+
+
+def front_series(run, scene):
+    d = scene["solid"]["fill"][0]["diameter"]
+    return np.array(run_frames.coupled_fronts(run, scene["fluid"]["particle_spacing"], d))
+
+
+# --- the sweeps -------------------------------------------------------------------------------
+
+def sweeps(quick):
+    """case -> (base scene, error function, error name, [(knob, value, overrides)])."""
+    hs = "configs/validation/isph_hydrostatic.yaml"
+    db = "configs/validation/isph_dam_break.yaml"
+    st = "configs/validation/coupled_settling_sphere.yaml"
+    ri = "configs/validation/dem_wall_impact.yaml"
+    gb = "configs/glass_bead_dam_break.yaml"
+    pick = (lambda q, f: q) if quick else (lambda q, f: f)
+    out = {}
+    out["hydrostatic"] = (hs, hydrostatic_error, "RMS pressure error / rho g H", [
+        *[("particle_spacing", dx, {"fluid.particle_spacing": dx})
+          for dx in pick([0.01, 0.005, 0.0025], [0.01, 0.005, 0.0025, 0.00125])],
+        *[("dt", dt, {"time.dt": dt}) for dt in pick([4e-3, 1e-3], [8e-3, 4e-3, 1e-3, 5e-4])],
+        *[("ppe_tolerance", tol, {"fluid.ppe.tolerance": tol}) for tol in pick([1e-4], [1e-3, 1e-4, 1e-6])],
+        *[("ppe_solver", s, {"fluid.ppe.solver": s}) for s in pick(["cg_amg"], ["cg_amg", "cholmod"])],
+        *[("smoothing_ratio", r, {"fluid.smoothing_ratio": r}) for r in pick([1.6], [1.6, 2.0])],
+    ])
+    out["dam_break"] = (db, dam_break_error, "mean |x_front/x_MM - 1|", [
+        *[("particle_spacing", dx, {"fluid.particle_spacing": dx})
+          for dx in pick([0.01, 0.005, 0.0025], [0.01, 0.005, 0.0025, 0.00125])],
+        *[("cfl", c, {"fluid.cfl": c}) for c in pick([0.1], [0.1, 0.5])],
+        *[("dt", dt, {"time.dt": dt}) for dt in pick([5e-4], [2e-3, 5e-4, 2.5e-4])],
+        *[("kernel", k, {"fluid.kernel": k}) for k in pick(["quintic_spline"], ["cubic_spline", "quintic_spline"])],
+        *[("smoothing_ratio", r, {"fluid.smoothing_ratio": r}) for r in pick([1.6], [1.6, 2.0])],
+        *[("ppe_tolerance", tol, {"fluid.ppe.tolerance": tol}) for tol in pick([1e-4], [1e-3, 1e-4, 1e-6])],
+    ])
+    out["settling"] = (st, settling_error, "|v_terminal/v_SN - 1|", [
+        *[("particle_spacing", dx, {"fluid.particle_spacing": dx})
+          for dx in pick([0.0027, 0.005], [0.0027, 0.003333333, 0.005])],
+        *[("drag", law, {"fluid.interaction.drag": law}) for law in pick(["akbari"], ["akbari", "blended"])],
+        *[("scheme", s, {"coupling.scheme": s}) for s in ["parallel"]],
+        *[("dt", dt, {"time.dt": dt}) for dt in pick([1e-3], [4e-3, 1e-3, 5e-4])],
+    ])
+    # One coupling step over the whole contact, so the DEM's own step (t_c / N) sets the error.
+    one_step = {"time.dt": 2e-3, "output.frame_interval": 0}
+    out["restitution"] = (ri, restitution_error, "|e/e_set - 1|", [
+        *[("steps_per_contact", n, {**one_step, "solid.steps_per_contact": n})
+          for n in pick([5, 10, 20, 50, 100], [3, 5, 10, 20, 50, 100, 200])],
+        *[("integrator", "symplectic_euler_N%d" % n, {**one_step, "solid.integrator": "symplectic_euler",
+                                              "solid.steps_per_contact": n})
+          for n in pick([10, 50], [5, 10, 20, 50, 100])],
+    ])
+    out["glass_bead"] = (gb, None, "RMS front gap to the finest run / column width", [
+        *[("particle_spacing", dx, {"fluid.particle_spacing": dx})
+          for dx in pick([0.006, 0.005, 0.003], [0.0075, 0.006, 0.005, 0.003, 0.002])],
+        *[("scheme", "parallel", {"coupling.scheme": "parallel"})],
+        *[("drag", "ergun_wen_yu", {"fluid.interaction.drag": "ergun_wen_yu"})],
+    ])
+    return out
+
+
+# Settings every run of a case shares with its base run.
+plan_base_overrides = {"restitution": {"time.dt": 2e-3, "output.frame_interval": 0}}
+
+
+def glass_bead_errors(results):
+    """Self-convergence: every run against the finest serial run of the same settings."""
+    finest = min((r for r in results if r["knob"] == "particle_spacing"),
+                 key=lambda r: float(r["value"]))
+    ref = finest["fronts"]
+    width = 0.06
+    for r in results:
+        f = r["fronts"]
+        n = min(len(f), len(ref))
+        gap = np.concatenate([f[:n, 1] - ref[:n, 1], f[:n, 2] - ref[:n, 2]])
+        r["error"] = float(np.sqrt(np.mean(gap**2)) / width)
+        r["reference"] = "dx = %g m" % float(finest["value"])
+
+
+# Error a user might aim for on each case: the table lists the cheapest run reaching each.
+TARGETS = {"hydrostatic": [0.02, 0.01, 0.005], "dam_break": [0.15, 0.10, 0.05],
+           "settling": [0.10, 0.05, 0.02], "restitution": [0.01, 0.001],
+           "glass_bead": [0.10, 0.05, 0.02]}
+# Knob -> the step size it sets, for the observed order error ~ size^p.
+ORDER_KNOBS = {"particle_spacing": lambda v: float(v), "dt": lambda v: float(v),
+               "steps_per_contact": lambda v: 1.0 / float(v)}
+
+
+def observed_orders(rows):
+    """(case, knob, order, runs) from a least-squares fit of log error on log step size, over
+    the base run and the runs of one knob (the base run's own value read from its scene)."""
+    out = []
+    for case in dict.fromkeys(r["case"] for r in rows):
+        for knob, size_of in ORDER_KNOBS.items():
+            sel = [r for r in rows if r["case"] == case and r["knob"] == knob and r["error"] > 0]
+            if case == "glass_bead":  # the finest run is the reference: its own error is zero
+                sel = [r for r in sel if r["error"] > 1e-12]
+            if len(sel) < 2:
+                continue
+            x = np.log([size_of(r["value"]) for r in sel])
+            y = np.log([r["error"] for r in sel])
+            out.append((case, knob, float(np.polyfit(x, y, 1)[0]), len(sel)))
+    return out
+
+
+def summary_markdown(rows, orders):
+    lines = ["| case | target error | cheapest run reaching it | error | stepping s | stepping s per simulated s |",
+             "|---|---|---|---|---|---|"]
+    for case, targets in TARGETS.items():
+        sel = [r for r in rows if r["case"] == case]
+        if not sel:
+            continue
+        for target in targets:
+            ok = [r for r in sel if r["error"] <= target]
+            if ok:
+                best = min(ok, key=lambda r: r["cost_s"])
+                lines.append("| %s | %g | %s = %s | %.3g | %.3g | %.3g |" % (
+                    case, target, best["knob"], best["value"], best["error"], best["cost_s"],
+                    best["cost_per_sim_s"]))
+            else:
+                lines.append("| %s | %g | none of the runs | best %.3g | | |" % (
+                    case, target, min(r["error"] for r in sel)))
+    lines += ["", "| case | knob | observed order | runs |", "|---|---|---|---|"]
+    lines += ["| %s | %s | %.2f | %d |" % o for o in orders]
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="the short sweep (about 10 minutes)")
+    parser.add_argument("--cases", default="", help="comma-separated subset of the cases")
+    parser.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "accuracy_cost"))
+    args = parser.parse_args()
+    if not os.path.exists(COSIM):
+        sys.exit("accuracy_cost: %s is missing: build first (scripts/build)" % COSIM)
+    plan = sweeps(args.quick)
+    chosen = [c for c in args.cases.split(",") if c] or list(plan)
+    unknown = [c for c in chosen if c not in plan]
+    if unknown:
+        sys.exit("accuracy_cost: unknown case(s) %s; cases are %s" % (", ".join(unknown), ", ".join(plan)))
+    threads = os.environ.get("OMP_NUM_THREADS", str(os.cpu_count()))
+    started = time.monotonic()
+    rows = []
+    for case in chosen:
+        base, error_of, error_name, variants = plan[case]
+        results = [("base", "scene", plan_base_overrides.get(case, {}))] + variants
+        case_rows = []
+        for knob, value, overrides in results:
+            folder = os.path.join(args.out, case, "%s_%s" % (knob, value))
+            wall, stepping, rss, steps, scene = run_scene(base, overrides, folder)
+            row = dict(case=case, knob=knob, value=value, wall_s=wall, cost_s=stepping,
+                       peak_rss_mib=rss, steps=steps, sim_s=scene["time"]["end"],
+                       cost_per_sim_s=stepping / scene["time"]["end"],
+                       threads=threads, error_name=error_name, reference="",
+                       scene=os.path.relpath(folder + ".yaml", ROOT))
+            if error_of is not None:
+                row["error"] = error_of(folder, scene)
+            else:
+                row["fronts"] = front_series(folder, scene)
+            case_rows.append(row)
+            if error_of is not None:
+                print("%-12s %-18s %-16s error %.4g  stepping %.3g s (total %.1f s)  peak %.0f MiB" % (
+                    case, knob, value, row["error"], stepping, wall, rss), flush=True)
+        if error_of is None:
+            glass_bead_errors(case_rows)
+            for row in case_rows:
+                row.pop("fronts")
+                print("%-12s %-18s %-16s error %.4g  stepping %.3g s (total %.1f s)  peak %.0f MiB" % (
+                    case, row["knob"], row["value"], row["error"], row["cost_s"], row["wall_s"],
+                    row["peak_rss_mib"]))
+        rows += case_rows
+    path = os.path.join(os.path.dirname(args.out), "accuracy_cost.csv")
+    fields = ["case", "knob", "value", "error", "error_name", "reference", "cost_s", "wall_s",
+              "sim_s", "cost_per_sim_s", "steps", "peak_rss_mib", "threads", "scene"]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in fields})
+    orders = observed_orders(rows)
+    for case, knob, order, n in orders:
+        print("%-12s observed order in %-18s %.2f (%d runs)" % (case, knob, order, n))
+    table = os.path.join(os.path.dirname(args.out), "accuracy_cost.md")
+    with open(table, "w") as f:
+        f.write(summary_markdown(rows, orders))
+    print("wrote %s and %s (%d runs in %.0f s)" % (path, table, len(rows), time.monotonic() - started))
+
+
+if __name__ == "__main__":
+    main()
