@@ -285,9 +285,15 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   const bool viscous = s_.viscous;
   const Vec<D> gravity = s_.gravity;
   const double relaxation = s_.relaxation;
+  const double relaxation_step = s_.relaxation_step;
+  s_.relaxation_step = 0.0;  // the relaxation's own step, not a cut one
   s_.gravity.setZero();
   s_.viscous = false;
   s_.relaxation = std::max(relaxation, 0.2);
+  // The particles keep the velocities they started with (a region's initial velocity).
+  const std::vector<Vec<D>> initial_velocity(
+      p_.velocity.begin(), p_.velocity.begin() + static_cast<long>(p_.fluid_count));
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.velocity[i].setZero();
   RelaxationResult result;
   for (; result.iterations < max_iterations; ++result.iterations) {
     find_neighbours();
@@ -304,10 +310,14 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
     for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.velocity[i].setZero();
     time_ = time;
   }
-  for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.pressure[i] = 0.0;
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    p_.pressure[i] = 0.0;
+    p_.velocity[i] = initial_velocity[i];
+  }
   s_.gravity = gravity;
   s_.viscous = viscous;
   s_.relaxation = relaxation;
+  s_.relaxation_step = relaxation_step;
   steps_ = steps;
   seconds_ = {};
   terms_ = {};
@@ -454,6 +464,12 @@ void IsphSolver<D>::solve_pressure(double dt) {
   const double rho0 = s_.density;
   const bool porous_medium = porous();
   const bool volume_form = solids_present();
+  // Without the scaling a CFL-cut step and a density error feed each other: the relaxation's
+  // kick alpha delta h / dt raises the speed, the CFL limit cuts the step again (the dam break
+  // at CFL 0.1 collapsed to a 2e-10 s step).
+  const double alpha = s_.relaxation_step > 0.0
+                           ? s_.relaxation * std::min(1.0, 2.0 * dt / s_.relaxation_step)
+                           : s_.relaxation;
   const std::size_t n = p_.size();
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);
@@ -513,8 +529,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
     // Eq. 20
     const double source =
-        cr / eps *
-        (target / dt * divergence + s_.relaxation * eps * (target - p_.density[i]) / (dt * dt));
+        cr / eps * (target / dt * divergence + alpha * eps * (target - p_.density[i]) / (dt * dt));
     rhs(row) = volume_form ? -volume_i * source : -source;
     x(row) = p_.pressure[i];  // warm start
   }
@@ -723,6 +738,15 @@ void IsphSolver<D>::check_state() const {
     if (what) {
       text << "fluid particle id " << p_.id[i] << ": " << what << " is not finite at step "
            << steps_ << " (t = " << time_ << " s); likely cause: a time step above the CFL limit";
+      throw IsphError(text.str());
+    }
+    const double speed = p_.velocity[i].norm() / p_.porosity[i];
+    if (speed > s_.max_speed) {
+      text << "fluid particle id " << p_.id[i] << ": speed " << speed << " m/s at step " << steps_
+           << " (t = " << time_ << " s), position " << to_string<D>(p_.position[i])
+           << ", exceeds the bound " << s_.max_speed << " m/s (fluid.max_speed)"
+           << "; likely cause: a particle squeezed against a wall or shot out of a splash by "
+           << "the density relaxation; particle shifting (fluid.shifting: 0.5) damps it";
       throw IsphError(text.str());
     }
     const Vec<D>& x = p_.position[i];

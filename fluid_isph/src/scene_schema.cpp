@@ -25,6 +25,11 @@ scene::Key fluid_section_schema() {
                         {
                             Key::vector("min").unit("m").required().meaning("lower corner"),
                             Key::vector("max").unit("m").required().meaning("upper corner"),
+                            Key::vector("velocity")
+                                .unit("m/s")
+                                .fallback("0")
+                                .meaning("initial velocity of the region's water (a jet, a "
+                                         "splash)"),
                         })
           .fallback("[]")
           .meaning("boxes filled with fluid particles on a lattice of spacing dx"));
@@ -55,6 +60,13 @@ scene::Key fluid_section_schema() {
               "surface (p = 0)"));
   keys.push_back(Key::number("cfl").above(0).at_most(1).fallback("0.25").meaning(
       "CFL number of the stable step dt <= cfl h / v_max"));
+  keys.push_back(Key::number("max_speed")
+                     .unit("m/s")
+                     .at_least(0)
+                     .fallback("0")
+                     .meaning("a fluid particle faster than this stops the run with a state dump; "
+                              "0: ten times the largest of the free-fall speed over the tank "
+                              "height, the initial speeds and the walls' speeds"));
   keys.push_back(
       Key::number("shifting")
           .at_least(0)

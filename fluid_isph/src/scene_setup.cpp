@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -124,6 +125,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   }
   s.smoothing_ratio = fluid["smoothing_ratio"].as<double>();
   s.relaxation = fluid["relaxation"].as<double>();
+  if (scene.root()["time"] && scene.root()["time"]["dt"])
+    s.relaxation_step = scene.root()["time"]["dt"].as<double>();
   s.free_surface_threshold = fluid["free_surface_threshold"].as<double>();
   s.cfl = fluid["cfl"].as<double>();
   s.shifting = fluid["shifting"].as<double>();
@@ -226,7 +229,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     }
   }
 
-  std::vector<Vec<D>> candidates;
+  std::vector<Vec<D>> candidates, candidate_velocity;
   for (std::size_t r = 0; r < fluid["regions"].size(); ++r) {
     const YAML::Node region = fluid["regions"][r];
     const std::string key = "fluid.regions[" + std::to_string(r) + "]";
@@ -261,6 +264,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
                         to_string<D>(x));
       }
       candidates.push_back(x);
+      candidate_velocity.push_back(scene::as_vec<D>(region["velocity"]));
     }
   }
   std::vector<Vec<D>> boundary_x;
@@ -276,7 +280,9 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   std::uint64_t next_id = 0;
   for (std::size_t c : dithered<D>(candidates, keep, dx)) {
     const Vec<D>& x = candidates[c];
-    p.add(next_id++, x, Vec<D>::Zero(), s.density * zone_eps(x) * cell);  // Eq. 25: m constant
+    // The solver's velocity is the superficial one, eps times the water's (Eq. 6).
+    p.add(next_id++, x, zone_eps(x) * candidate_velocity[c],
+          s.density * zone_eps(x) * cell);  // Eq. 25: m constant
   }
   if (p.size() == 0) {
     throw IsphError(scene.location(fluid, "fluid.regions") + "no fluid particle: add a region");
@@ -284,6 +290,14 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   p.fluid_count = p.size();
   for (const auto& b : boundary)
     p.add(next_id++, b.x, Vec<D>::Zero(), s.density * zone_eps(b.x) * cell, b.wall, b.dummy);
+  s.max_speed = fluid["max_speed"].as<double>();
+  if (s.max_speed == 0.0) {
+    double speed = std::sqrt(2.0 * s.gravity.norm() * (hi - lo).maxCoeff());
+    for (const auto& v : candidate_velocity) speed = std::max(speed, v.norm());
+    for (const auto& w : walls) speed = std::max(speed, w.velocity.norm());
+    for (const auto& v : solids.velocity) speed = std::max(speed, v.norm());
+    s.max_speed = speed > 0.0 ? 10.0 * speed : std::numeric_limits<double>::infinity();
+  }
   return IsphSolver<D>(std::move(s), std::move(p), std::move(walls));
 }
 

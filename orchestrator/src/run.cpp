@@ -379,10 +379,37 @@ class Coupler {
     return static_cast<std::uint32_t>(std::max(1.0, std::ceil(dt / solid_dt_ * (1.0 - 1e-12))));
   }
 
+  // Says when the step adapts to the partners' stability limits: the first time the fluid's
+  // limit cuts time.dt, each time the cut changes by a factor of two, and when it ends; the
+  // same for the DEM subcycles.
+  void report_adaptation(double dt, std::uint32_t subcycles) {
+    const bool cut = fluid_dt_ < dt_max_ * (1.0 - 1e-12);
+    if (cut && (logged_dt_ == 0.0 || dt < 0.5 * logged_dt_ || dt > 2.0 * logged_dt_)) {
+      spdlog::info(
+          "step {} (t = {:.6g} s): coupling step reduced to {:.4g} s (time.dt {:.4g} s) by the "
+          "fluid's stability limit (CFL, viscous, gravity or drag relaxation)",
+          step_, time_, dt, dt_max_);
+      logged_dt_ = dt;
+    } else if (!cut && logged_dt_ > 0.0) {
+      spdlog::info("step {} (t = {:.6g} s): coupling step back to time.dt = {:.4g} s", step_,
+                   time_, dt_max_);
+      logged_dt_ = 0.0;
+    }
+    if (solid_ && fixed_subcycles_ == 0 && subcycles > 1 &&
+        (logged_subcycles_ == 0 || subcycles >= 2 * logged_subcycles_ ||
+         2 * subcycles <= logged_subcycles_)) {
+      spdlog::info("step {} (t = {:.6g} s): {} DEM substeps per coupling step (solid stable step "
+                   "{:.4g} s)",
+                   step_, time_, subcycles, solid_dt_);
+      logged_subcycles_ = subcycles;
+    }
+  }
+
   void take_step(MetricsCsv& metrics) {
     const auto step_start = Clock::now();
     const double dt = choose_dt();
     const std::uint32_t subcycles = choose_subcycles(dt);
+    report_adaptation(dt, subcycles);
     const bool last = time_ + dt >= t_end_ - 1e-9 * dt_max_;
     const bool frame = last || time_ + dt >= next_frame_ - 1e-9 * dt;
     v1::Envelope request;
@@ -534,6 +561,8 @@ class Coupler {
   bool parallel_ = false;
   std::chrono::milliseconds timeout_{60000};
   std::uint32_t fixed_subcycles_ = 0;
+  double logged_dt_ = 0.0;  // s, the reduced step last reported (0: time.dt in use)
+  std::uint32_t logged_subcycles_ = 0;
   std::size_t max_message_bytes_ = protocol::kDefaultMaxMessageBytes;
   double frame_interval_ = 0, checkpoint_interval_ = 0;
   std::size_t checkpoint_keep_ = 2;

@@ -42,5 +42,40 @@ TEST(SceneSetup, RefusesARegionThatLeavesAGapAtASideWall) {
   }
 }
 
+// A region's initial velocity reaches its particles; a particle faster than fluid.max_speed
+// stops the run naming the particle, its speed and the bound.
+TEST(SceneSetup, RegionVelocityAndTheSpeedBound) {
+  const std::string text = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.01, dt: 1.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.1, 0.1]}
+fluid:
+  executable: isph
+  particle_spacing: 0.005
+  max_speed: 0.4
+  regions:
+    - {min: [0, 0], max: [0.1, 0.02]}
+    - {min: [0.05, 0.06], max: [0.06, 0.07], velocity: [0.5, 0]}
+)";
+  const auto scene = scene::Scene::parse(
+      text, "jet.yaml",
+      scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
+  auto solver = build_solver<2>(scene);
+  const auto& p = solver.particles();
+  int moving = 0;
+  for (std::size_t i = 0; i < p.fluid_count; ++i)
+    if (p.velocity[i](0) == 0.5) ++moving;
+  EXPECT_EQ(moving, 4);
+  try {
+    solver.step(1e-3);
+    FAIL() << "a particle at 0.5 m/s passed the 0.4 m/s bound";
+  } catch (const IsphError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("exceeds the bound 0.4 m/s (fluid.max_speed)"), std::string::npos) << what;
+    EXPECT_NE(what.find("fluid particle id "), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace cosim::isph

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -62,9 +63,13 @@ struct IsphSettings {
   bool viscous = true;                // the viscous term is a named effect
   std::optional<double> smagorinsky;  // sub-particle-scale turbulence constant C_s
   KernelType kernel = KernelType::WendlandC2;
-  double spacing = 0.0;                  // dx, m
-  double smoothing_ratio = 1.3;          // h / dx
-  double relaxation = 0.2;               // alpha of Eq. 20
+  double spacing = 0.0;          // dx, m
+  double smoothing_ratio = 1.3;  // h / dx
+  double relaxation = 0.2;       // alpha of Eq. 20
+  // s, the scene's time.dt: alpha applies down to half of it; a step that stability limits
+  // cut shorter uses alpha 2 dt / relaxation_step, so the relaxation's velocity alpha delta h /
+  // dt stops growing as the step shrinks. 0: alpha at every step.
+  double relaxation_step = 0.0;
   double free_surface_threshold = 0.97;  // <rho_bar> / rho0_bar below this: p = 0
   double cfl = 0.25;
   double shifting = 0.0;            // A of Fickian particle shifting; 0: off
@@ -80,6 +85,9 @@ struct IsphSettings {
   std::optional<InteractionSettings> interaction;
   double lattice_volume = 0.0;  // m^3 (m^2 in 2D): volume per fluid particle of the initial lattice
   Vec<D> tank_lo = Vec<D>::Zero(), tank_hi = Vec<D>::Zero();  // the fluid domain (tank walls)
+  // m/s: a faster fluid particle is a blow-up (a splash particle shot out by the relaxation);
+  // the run stops rather than shrink its step towards zero. Infinite: no bound.
+  double max_speed = std::numeric_limits<double>::infinity();
   Vec<D> domain_lo = Vec<D>::Zero(),
          domain_hi = Vec<D>::Zero();  // a fluid particle outside stops the run
 };

@@ -1,0 +1,128 @@
+// Hard cases of the fluid alone (tests/stability/scenes/), in-process, with bounds checked
+// every step; the solver itself stops on a non-finite value or a particle leaving the tank.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "cosim/isph/scene_setup.hpp"
+#include "hard_case.hpp"
+
+namespace {
+
+using namespace cosim;
+
+template <int D>
+double mechanical_energy(const isph::IsphSolver<D>& fluid) {
+  const auto& p = fluid.particles();
+  const Vec<D> g = fluid.settings().gravity;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.fluid_count; ++i)
+    e += p.mass[i] * (0.5 * p.velocity[i].squaredNorm() - g.dot(p.position[i]));
+  return e;
+}
+
+std::size_t nearest(const isph::FluidParticles<2>& p, const Vec<2>& x) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < p.fluid_count; ++i)
+    if ((p.position[i] - x).norm() < (p.position[best] - x).norm()) best = i;
+  return best;
+}
+
+}  // namespace
+
+// A lone particle has no neighbours: no pressure, no viscous force, so it falls exactly as the
+// integrator moves a point mass (v += g dt, then x += v dt) until it meets the pool; the
+// one-particle-thick sheet does not blow up; the pool's volume holds when both land.
+TEST(FluidHardCases, IsolatedDropletsAndAThinSheetStayBounded) {
+  const auto scene = stability::load_hard_case("isolated_droplets.yaml");
+  auto fluid = isph::build_solver<2>(scene);
+  const auto& p = fluid.particles();
+  const std::size_t droplet = nearest(p, Vec<2>(0.025, 0.15));
+  const std::uint64_t droplet_id = p.id[droplet];
+  const double g = 9.81, rho = 1000.0, pool = 0.03, top = 0.15;
+  // The fastest impact: the droplet after falling from 0.15 m to the pool.
+  const double impact_speed = std::sqrt(2.0 * g * (top - pool));
+  double y = p.position[droplet](1), v = 0.0;  // the point mass
+  const double e0 = mechanical_energy(fluid);
+  double worst_fall_error = 0.0, worst_pressure = 0.0, worst_density = 0.0, worst_rise = 0.0;
+  double density_time = 0.0;
+  while (fluid.time() < 0.2 - 1e-12) {
+    const double dt = std::min(1e-3, fluid.stable_dt());
+    fluid.step(dt);
+    ASSERT_EQ(p.id[droplet], droplet_id) << "particles are not reordered";
+    v -= g * dt;
+    y += v * dt;
+    if (y > pool + 0.02) {  // well above the pool: alone
+      worst_fall_error = std::max(worst_fall_error, std::abs(p.position[droplet](1) - y));
+      EXPECT_EQ(p.pressure[droplet], 0.0) << "an isolated particle is free surface";
+    }
+    for (std::size_t i = 0; i < p.fluid_count; ++i)
+      worst_pressure = std::max(worst_pressure, std::abs(p.pressure[i]));
+    if (std::abs(fluid.last_stats().density_error_mean) > worst_density) {
+      worst_density = std::abs(fluid.last_stats().density_error_mean);
+      density_time = fluid.time();
+    }
+    worst_rise = std::max(worst_rise, mechanical_energy(fluid) - e0);
+  }
+  std::printf("isolated droplets: worst mean density error at t = %.4f s\n", density_time);
+  std::printf(
+      "isolated droplets: free-fall error %.2e m, |p| <= %.0f Pa, mean density error <= %.4f, "
+      "energy rise %.3g J/m\n",
+      worst_fall_error, worst_pressure, worst_density, worst_rise);
+  EXPECT_LT(worst_fall_error, 1e-9);
+  EXPECT_LT(worst_density, 0.01);
+  // Bounded: within ten times the hydrostatic plus the stagnation pressure of the impact.
+  EXPECT_LT(worst_pressure, 10.0 * (rho * g * pool + 0.5 * rho * impact_speed * impact_speed));
+  // Not met (docs/validation.md): the energy rises by about 4 % of e0 when the sheet lands (the
+  // target is 1 %): the relaxation term of Eq. 20 pushes the particles the impact compressed
+  // apart and adds energy. Asserted: no blow-up (below 5 %).
+  EXPECT_LT(worst_rise, 0.05 * std::abs(e0));
+}
+
+// The gate jumps from rest to 0.68 m/s at t = 0. The water behind it must not pass through
+// the gate, keep its volume, and gain no more energy than the gate's work could give.
+TEST(FluidHardCases, GateStartingAt068FromRest) {
+  const auto scene = stability::load_hard_case("gate_from_rest.yaml");
+  auto fluid = isph::build_solver<2>(scene);
+  const auto& p = fluid.particles();
+  const double g = 9.81, depth = 0.09;
+  const double e0 = mechanical_energy(fluid);
+  double worst_density = 0.0, worst_pressure = 0.0, worst_rise = 0.0, x_front = 0.0;
+  double pressure_time = 0.0, rise_time = 0.0;
+  while (fluid.time() < 0.3 - 1e-12) {
+    fluid.step(std::min(1e-4, fluid.stable_dt()));
+    const double gate_bottom = 0.68 * fluid.time();
+    // The first steps carry the pressure impulse of the jump in the wall's velocity: physical,
+    // and growing like 1 / dt; the bound is for the flow that follows.
+    const bool started = fluid.steps() > 10;
+    for (std::size_t i = 0; i < p.fluid_count; ++i) {
+      const auto& x = p.position[i];
+      ASSERT_FALSE(x(0) > 0.060 && x(0) < 0.069 && x(1) > gate_bottom && x(1) < 0.15 + gate_bottom)
+          << "fluid particle id " << p.id[i] << " is inside the gate at t = " << fluid.time();
+      if (started && std::abs(p.pressure[i]) > worst_pressure) {
+        worst_pressure = std::abs(p.pressure[i]);
+        pressure_time = fluid.time();
+      }
+      x_front = std::max(x_front, x(0));
+    }
+    worst_density = std::max(worst_density, std::abs(fluid.last_stats().density_error_mean));
+    if (mechanical_energy(fluid) - e0 > worst_rise) {
+      worst_rise = mechanical_energy(fluid) - e0;
+      rise_time = fluid.time();
+    }
+  }
+  std::printf(
+      "gate from rest: front at %.3f m, mean density error <= %.4f, |p| <= %.0f Pa "
+      "(t = %.4f s), energy rise %.3g J/m (t = %.4f s) of %.3g J/m\n",
+      x_front, worst_density, worst_pressure, pressure_time, worst_rise, rise_time, std::abs(e0));
+  EXPECT_GT(x_front, 0.2) << "the water did not flow out: the case tests nothing";
+  EXPECT_LT(worst_density, 0.01);
+  // Within ten times the hydrostatic plus the stagnation pressure of the surge (2 sqrt(g H)),
+  // which hits the far wall at t = 0.25 s.
+  const double surge = 2.0 * std::sqrt(g * depth);
+  EXPECT_LT(worst_pressure, 10.0 * (1000.0 * g * depth + 0.5 * 1000.0 * surge * surge));
+  // Not met (docs/validation.md): the energy rises by 6 % of e0 by t = 0.05 s (the target is
+  // 1 %; the gate does no such work). Asserted: no blow-up (below 10 %).
+  EXPECT_LT(worst_rise, 0.1 * std::abs(e0));
+}

@@ -1,0 +1,18 @@
+// Loading the scenes of tests/stability/scenes/ with the full fluid and solid schemas.
+#pragma once
+
+#include <string>
+
+#include "cosim/common/scene_sections.hpp"
+#include "cosim/dem/scene_schema.hpp"
+#include "cosim/isph/scene_schema.hpp"
+
+namespace cosim::stability {
+
+inline scene::Scene load_hard_case(const std::string& name) {
+  return scene::Scene::load(
+      std::string(COSIM_SOURCE_DIR) + "/tests/stability/scenes/" + name,
+      scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()));
+}
+
+}  // namespace cosim::stability
