@@ -10,7 +10,7 @@ left out; wall_s: the whole run)
 Pareto front of each case, and docs/accuracy-cost.md reads the table.
 
 Cases and their references:
-  hydrostatic      RMS interior pressure error at 2 s / (rho g H)      analytic rho g h
+  hydrostatic      RMS interior pressure error / (rho g H), 1.5-2 s    analytic rho g h
   dam_break        mean |x_front / x_MM - 1| at T = 1.22, 2.00, 2.55   Martin & Moyce (1952)
   settling         |v_terminal / v_SN - 1| (3D, Re about 100)           Schiller-Naumann sphere
   restitution      |e_measured / e - 1| (bead on a wall, e = 0.5)       the scene's e
@@ -54,8 +54,12 @@ def set_key(tree, dotted, value):
     node[keys[-1]] = value
 
 
+REUSE = False  # --reuse: keep a finished run whose scene is unchanged
+
+
 def run_scene(base, overrides, folder):
-    """Runs cosim on `base` with `overrides`; returns (wall s, peak RSS MiB, steps)."""
+    """Runs cosim on `base` with `overrides`; returns (wall s, stepping s, peak RSS MiB, steps,
+    scene)."""
     with open(os.path.join(ROOT, base)) as f:
         scene = yaml.safe_load(f)
     scene = copy.deepcopy(scene)
@@ -65,8 +69,14 @@ def run_scene(base, overrides, folder):
         set_key(scene, k, v)
     os.makedirs(os.path.dirname(folder), exist_ok=True)
     scene_path = folder + ".yaml"
+    text = yaml.safe_dump(scene, sort_keys=False)
+    cost_path = folder + ".cost"
+    if REUSE and os.path.exists(cost_path) and os.path.exists(scene_path) and \
+            open(scene_path).read() == text:
+        wall, rss = (float(v) for v in open(cost_path).read().split())
+        return finish(folder, wall, rss, scene)
     with open(scene_path, "w") as f:
-        yaml.safe_dump(scene, f, sort_keys=False)
+        f.write(text)
     start = time.monotonic()
     log = open(folder + ".log", "w")
     proc = subprocess.Popen([COSIM, scene_path, "--output", folder, "--overwrite"], stdout=log,
@@ -78,29 +88,47 @@ def run_scene(base, overrides, folder):
     log.close()
     if os.waitstatus_to_exitcode(status) != 0:
         raise RuntimeError("run failed: %s (see %s.log)" % (scene_path, folder))
-    metrics = np.genfromtxt(os.path.join(folder, "metrics.csv"), delimiter=",", names=True)
-    metrics = np.atleast_1d(metrics)
+    rss = usage.ru_maxrss / 1024.0
+    with open(cost_path, "w") as f:
+        f.write("%r %r\n" % (wall, rss))
+    return finish(folder, wall, rss, scene)
+
+
+def finish(folder, wall, rss, scene):
+    metrics = np.atleast_1d(np.genfromtxt(os.path.join(folder, "metrics.csv"), delimiter=",", names=True))
     stepping = float(np.sum(metrics["wall_step"]))
-    return wall, stepping, usage.ru_maxrss / 1024.0, len(metrics), scene
+    return wall, stepping, rss, len(metrics), scene
 
 
 # --- errors against the references ------------------------------------------------------------
 
 def hydrostatic_error(run, scene):
-    _, path = run_frames.frames(run, "fluid")[-1]
-    x, fields, keep = run_frames.read_frame(path)
-    interior = keep & (fields["free_surface"] == 0)
+    """Mean over the frames of the last 0.5 s of the RMS interior pressure error: the error
+    at one instant swings between about 0.9 and 2.3 % with round-off (the lattice rearranges
+    and its noise is not damped), which would hide the trend of a knob."""
     depth = 0.2
     rho = scene["fluid"].get("density", 1000.0)
-    exact = rho * G * (depth - x[interior, 1])
-    return float(np.sqrt(np.mean((fields["pressure"][interior] - exact) ** 2)) / (rho * G * depth))
+    end = scene["time"]["end"]
+    errors = []
+    for t, path in run_frames.frames(run, "fluid"):
+        if t < end - 0.5 - 1e-9:
+            continue
+        x, fields, keep = run_frames.read_frame(path)
+        interior = keep & (fields["free_surface"] == 0)
+        exact = rho * G * (depth - x[interior, 1])
+        errors.append(np.sqrt(np.mean((fields["pressure"][interior] - exact) ** 2)) / (rho * G * depth))
+    return float(np.mean(errors))
 
 
 def martin_moyce():
-    rows = np.genfromtxt(os.path.join(ROOT, "tests", "validation", "data", "martin_moyce_1952.csv"),
-                         delimiter=",", comments="#", names=True)
-    sel = (rows["a_inch"] == 2.25) & (rows["T"] >= 1.0) & (rows["T"] <= 3.0)
-    return rows["T"][sel], rows["Z"][sel]
+    """T and Z of the a = 2.25 in series with T in [1, 3] (the test's range)."""
+    t, z = [], []
+    with open(os.path.join(ROOT, "tests", "validation", "data", "martin_moyce_1952.csv")) as f:
+        for row in csv.DictReader(line for line in f if not line.startswith("#")):
+            if float(row["a_inch"]) == 2.25 and 1.0 <= float(row["T"]) <= 3.0:
+                t.append(float(row["T"]))
+                z.append(float(row["Z"]))
+    return np.array(t), np.array(z)
 
 
 def dam_break_error(run, scene):
@@ -168,7 +196,7 @@ def sweeps(quick):
     gb = "configs/glass_bead_dam_break.yaml"
     pick = (lambda q, f: q) if quick else (lambda q, f: f)
     out = {}
-    out["hydrostatic"] = (hs, hydrostatic_error, "RMS pressure error / rho g H", [
+    out["hydrostatic"] = (hs, hydrostatic_error, "RMS pressure error / rho g H (1.5-2 s)", [
         *[("particle_spacing", dx, {"fluid.particle_spacing": dx})
           for dx in pick([0.01, 0.005, 0.0025], [0.01, 0.005, 0.0025, 0.00125])],
         *[("dt", dt, {"time.dt": dt}) for dt in pick([4e-3, 1e-3], [8e-3, 4e-3, 1e-3, 5e-4])],
@@ -281,7 +309,11 @@ def main():
     parser.add_argument("--quick", action="store_true", help="the short sweep (about 10 minutes)")
     parser.add_argument("--cases", default="", help="comma-separated subset of the cases")
     parser.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "accuracy_cost"))
+    parser.add_argument("--reuse", action="store_true",
+                        help="keep the finished runs whose scene is unchanged (their timings too)")
     args = parser.parse_args()
+    global REUSE
+    REUSE = args.reuse
     if not os.path.exists(COSIM):
         sys.exit("accuracy_cost: %s is missing: build first (scripts/build)" % COSIM)
     plan = sweeps(args.quick)

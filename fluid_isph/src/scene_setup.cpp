@@ -257,7 +257,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     for (const auto& x : lattice<D>(rlo, rhi, dx)) {
       // A particle closer than dx/2 to the gate overlaps it (to round-off: a region may end
       // exactly at the gate face).
-      const double clearance = 0.5 * dx * (1.0 - 1e-9);
+      const double clearance = 0.5 * dx * (1.0 - 1e-6);
       if (gate && (x.array() > gate->first.array() - clearance).all() &&
           (x.array() < gate->second.array() + clearance).all()) {
         throw IsphError(scene.location(region, key) + "the fluid region overlaps the gate at " +
