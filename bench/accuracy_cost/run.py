@@ -57,6 +57,15 @@ def set_key(tree, dotted, value):
 REUSE = False  # --reuse: keep a finished run whose scene is unchanged
 
 
+class RunFailed(Exception):
+    """A run that stopped (a blow-up, a refused setting): recorded as failed, not an error of
+    the sweep. The message is the first error line of its log."""
+
+    def __init__(self, folder):
+        lines = [l for l in open(folder + ".log") if "[error]" in l]
+        super().__init__(lines[0].split("[error] ", 1)[-1].strip() if lines else "see " + folder + ".log")
+
+
 def run_scene(base, overrides, folder):
     """Runs cosim on `base` with `overrides`; returns (wall s, stepping s, peak RSS MiB, steps,
     scene)."""
@@ -87,7 +96,7 @@ def run_scene(base, overrides, folder):
     wall = time.monotonic() - start
     log.close()
     if os.waitstatus_to_exitcode(status) != 0:
-        raise RuntimeError("run failed: %s (see %s.log)" % (scene_path, folder))
+        raise RunFailed(folder)
     rss = usage.ru_maxrss / 1024.0
     with open(cost_path, "w") as f:
         f.write("%r %r\n" % (wall, rss))
@@ -230,8 +239,9 @@ def sweeps(quick):
           for n in pick([10, 50], [5, 10, 20, 50, 100])],
     ])
     out["glass_bead"] = (gb, None, "RMS front gap to the finest run / column width", [
+        # Coarser than 3 mm the 9 mm gate is thinner than its three particle layers.
         *[("particle_spacing", dx, {"fluid.particle_spacing": dx})
-          for dx in pick([0.006, 0.005, 0.003], [0.0075, 0.006, 0.005, 0.003, 0.002])],
+          for dx in pick([0.003, 0.002], [0.003, 0.002, 0.0015])],
         *[("scheme", "parallel", {"coupling.scheme": "parallel"})],
         *[("drag", "ergun_wen_yu", {"fluid.interaction.drag": "ergun_wen_yu"})],
     ])
@@ -254,6 +264,8 @@ def glass_bead_errors(results):
         gap = np.concatenate([f[:n, 1] - ref[:n, 1], f[:n, 2] - ref[:n, 2]])
         r["error"] = float(np.sqrt(np.mean(gap**2)) / width)
         r["reference"] = "dx = %g m" % float(finest["value"])
+    finest["is_reference"] = True
+    finest["reference"] = "this run"
 
 
 # Error a user might aim for on each case: the table lists the cheapest run reaching each.
@@ -261,22 +273,45 @@ TARGETS = {"hydrostatic": [0.02, 0.01, 0.005], "dam_break": [0.15, 0.10, 0.05],
            "settling": [0.10, 0.05, 0.02], "restitution": [0.01, 0.001],
            "glass_bead": [0.10, 0.05, 0.02]}
 # Knob -> the step size it sets, for the observed order error ~ size^p.
-ORDER_KNOBS = {"particle_spacing": lambda v: float(v), "dt": lambda v: float(v),
-               "steps_per_contact": lambda v: 1.0 / float(v)}
+# Knob -> (scene key, the step size it sets), for the observed order error ~ size^p.
+ORDER_KNOBS = {"particle_spacing": ("fluid.particle_spacing", lambda v: float(v)),
+               "dt": ("time.dt", lambda v: float(v)),
+               "steps_per_contact": ("solid.steps_per_contact", lambda v: 1.0 / float(v))}
+# A run whose error is above this has gone unstable, not inaccurate: it is kept in the CSV and
+# the figure but left out of the order fits and the table.
+UNSTABLE = 0.3
+
+
+def get_key(tree, dotted, fallback=None):
+    node = tree
+    for k in dotted.split("."):
+        if not isinstance(node, dict) or k not in node:
+            return fallback
+        node = node[k]
+    return node
+
+
+def usable(r):
+    return r.get("status") == "ok" and 1e-12 < r["error"] < UNSTABLE and not r.get("is_reference")
 
 
 def observed_orders(rows):
     """(case, knob, order, runs) from a least-squares fit of log error on log step size, over
-    the base run and the runs of one knob (the base run's own value read from its scene)."""
+    the base run (its value read from its scene) and the runs of one knob."""
     out = []
     for case in dict.fromkeys(r["case"] for r in rows):
-        for knob, size_of in ORDER_KNOBS.items():
-            sel = [r for r in rows if r["case"] == case and r["knob"] == knob and r["error"] > 0]
-            if case == "glass_bead":  # the finest run is the reference: its own error is zero
-                sel = [r for r in sel if r["error"] > 1e-12]
+        base = [r for r in rows if r["case"] == case and r["knob"] == "base"]
+        for knob, (key, size_of) in ORDER_KNOBS.items():
+            sel = [r for r in rows if r["case"] == case and r["knob"] == knob and usable(r)]
+            values = [size_of(r["value"]) for r in sel]
+            for r in base:
+                v = r["scene_values"].get(key)
+                if v is not None and usable(r) and all(abs(size_of(v) - x) > 1e-12 for x in values):
+                    sel.append(r)
+                    values.append(size_of(v))
             if len(sel) < 2:
                 continue
-            x = np.log([size_of(r["value"]) for r in sel])
+            x = np.log(values)
             y = np.log([r["error"] for r in sel])
             out.append((case, knob, float(np.polyfit(x, y, 1)[0]), len(sel)))
     return out
@@ -290,17 +325,22 @@ def summary_markdown(rows, orders):
         if not sel:
             continue
         for target in targets:
-            ok = [r for r in sel if r["error"] <= target]
+            ok = [r for r in sel if r["error"] <= target and usable(r)]
             if ok:
                 best = min(ok, key=lambda r: r["cost_s"])
                 lines.append("| %s | %g | %s = %s | %.3g | %.3g | %.3g |" % (
                     case, target, best["knob"], best["value"], best["error"], best["cost_s"],
                     best["cost_per_sim_s"]))
-            else:
+            elif any(usable(r) for r in sel):
                 lines.append("| %s | %g | none of the runs | best %.3g | | |" % (
-                    case, target, min(r["error"] for r in sel)))
+                    case, target, min(r["error"] for r in sel if usable(r))))
     lines += ["", "| case | knob | observed order | runs |", "|---|---|---|---|"]
     lines += ["| %s | %s | %.2f | %d |" % o for o in orders]
+    failed = [r for r in rows if r.get("status", "ok") != "ok"]
+    if failed:
+        lines += ["", "| case | setting | failed |", "|---|---|---|"]
+        lines += ["| %s | %s = %s | %s |" % (r["case"], r["knob"], r["value"], r["status"][8:].replace("|", "/"))
+                  for r in failed]
     return "\n".join(lines) + "\n"
 
 
@@ -330,12 +370,20 @@ def main():
         case_rows = []
         for knob, value, overrides in results:
             folder = os.path.join(args.out, case, "%s_%s" % (knob, value))
-            wall, stepping, rss, steps, scene = run_scene(base, overrides, folder)
-            row = dict(case=case, knob=knob, value=value, wall_s=wall, cost_s=stepping,
+            try:
+                wall, stepping, rss, steps, scene = run_scene(base, overrides, folder)
+            except RunFailed as failure:
+                print("%-12s %-18s %-16s FAILED: %s" % (case, knob, value, str(failure)[:160]), flush=True)
+                rows.append(dict(case=case, knob=knob, value=value, error=float("nan"),
+                                 error_name=error_name, status="failed: " + str(failure),
+                                 scene=os.path.relpath(folder + ".yaml", ROOT)))
+                continue
+            row = dict(status="ok", case=case, knob=knob, value=value, wall_s=wall, cost_s=stepping,
                        peak_rss_mib=rss, steps=steps, sim_s=scene["time"]["end"],
                        cost_per_sim_s=stepping / scene["time"]["end"],
                        threads=threads, error_name=error_name, reference="",
-                       scene=os.path.relpath(folder + ".yaml", ROOT))
+                       scene=os.path.relpath(folder + ".yaml", ROOT),
+                       scene_values={k: get_key(scene, k) for k, _ in ORDER_KNOBS.values()})
             if error_of is not None:
                 row["error"] = error_of(folder, scene)
             else:
@@ -353,8 +401,8 @@ def main():
                     row["peak_rss_mib"]))
         rows += case_rows
     path = os.path.join(os.path.dirname(args.out), "accuracy_cost.csv")
-    fields = ["case", "knob", "value", "error", "error_name", "reference", "cost_s", "wall_s",
-              "sim_s", "cost_per_sim_s", "steps", "peak_rss_mib", "threads", "scene"]
+    fields = ["case", "knob", "value", "status", "error", "error_name", "reference", "cost_s",
+              "wall_s", "sim_s", "cost_per_sim_s", "steps", "peak_rss_mib", "threads", "scene"]
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()

@@ -186,12 +186,14 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
 
   // Gate box, widened to `layers` particles if it is thinner.
   std::optional<std::pair<Vec<D>, Vec<D>>> gate;
+  bool widened = false;
   std::vector<MovingWall<D>> walls;
   if (const YAML::Node g = scene.root()["geometry"]["gate"]) {
     Vec<D> glo = scene::as_vec<D>(g["min"]), ghi = scene::as_vec<D>(g["max"]);
     for (int a = 0; a < D; ++a) {
       const double need = layers * dx;
       if (ghi(a) - glo(a) < need) {
+        widened = true;
         const double mid = 0.5 * (glo(a) + ghi(a));
         glo(a) = mid - 0.5 * need;
         ghi(a) = mid + 0.5 * need;
@@ -260,8 +262,14 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
       const double clearance = 0.5 * dx * (1.0 - 1e-6);
       if (gate && (x.array() > gate->first.array() - clearance).all() &&
           (x.array() < gate->second.array() + clearance).all()) {
-        throw IsphError(scene.location(region, key) + "the fluid region overlaps the gate at " +
-                        to_string<D>(x));
+        std::ostringstream text;
+        text << scene.location(region, key) << "the fluid region overlaps the gate at "
+             << to_string<D>(x);
+        if (widened)
+          text << " (the gate is widened to " << layers << " particle layers, "
+               << layers * dx * 1e3 << " mm, at dx = " << dx
+               << " m: make it that thick or the spacing finer)";
+        throw IsphError(text.str());
       }
       candidates.push_back(x);
       candidate_velocity.push_back(scene::as_vec<D>(region["velocity"]));

@@ -126,3 +126,34 @@ TEST(FluidHardCases, GateStartingAt068FromRest) {
   // 1 %; the gate does no such work). Asserted: no blow-up (below 10 %).
   EXPECT_LT(worst_rise, 0.1 * std::abs(e0));
 }
+
+// Still water 80 particle rows deep with the renormalized gradient and shifting (the scene's
+// comment: the defaults go unstable here): it stays still, keeps its volume and its pressure.
+TEST(FluidHardCases, FineHydrostaticColumnStaysStill) {
+  const auto scene = stability::load_hard_case("fine_hydrostatic.yaml");
+  auto fluid = isph::build_solver<2>(scene);
+  const auto& p = fluid.particles();
+  const double g = 9.81, rho = 1000.0, depth = 0.1;
+  double worst_speed = 0.0, worst_density = 0.0;
+  while (fluid.time() < 0.3 - 1e-12) {
+    fluid.step(std::min(2e-3, fluid.stable_dt()));
+    worst_speed = std::max(worst_speed, fluid.last_stats().max_speed);
+    worst_density = std::max(worst_density, std::abs(fluid.last_stats().density_error_mean));
+  }
+  double err2 = 0.0;
+  std::size_t interior = 0;
+  for (std::size_t i = 0; i < p.fluid_count; ++i) {
+    if (p.free_surface[i]) continue;
+    const double e = p.pressure[i] - rho * g * (depth - p.position[i](1));
+    err2 += e * e;
+    ++interior;
+  }
+  const double rms = std::sqrt(err2 / static_cast<double>(interior)) / (rho * g * depth);
+  std::printf(
+      "fine hydrostatic: peak speed %.4f m/s, mean density error <= %.4f, RMS pressure "
+      "error %.4f of rho g H at 0.3 s\n",
+      worst_speed, worst_density, rms);
+  EXPECT_LT(worst_speed, 0.1 * std::sqrt(g * depth));
+  EXPECT_LT(worst_density, 0.01);
+  EXPECT_LT(rms, 0.02);
+}
