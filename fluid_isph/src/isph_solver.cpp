@@ -65,8 +65,11 @@ template <int D>
 std::vector<std::string> IsphSolver<D>::active_terms() const {
   std::vector<std::string> terms{"gravity",
                                  "pressure projection (PPE: " + ppe_solver_name(s_.solver) + ")"};
-  if (s_.relaxation > 0)
-    terms.push_back("density relaxation (Eq. 20, alpha = " + std::to_string(s_.relaxation) + ")");
+  if (s_.relaxation > 0 || s_.relaxation_time > 0)
+    terms.push_back(s_.relaxation_time > 0 ? "density relaxation (Eq. 20, alpha = dt / " +
+                                                 std::to_string(s_.relaxation_time) + " s)"
+                                           : "density relaxation (Eq. 20, alpha = " +
+                                                 std::to_string(s_.relaxation) + ")");
   if (s_.viscous) terms.push_back("viscosity (Eq. 15)");
   if (s_.smagorinsky) terms.push_back("sub-particle-scale turbulence (Smagorinsky)");
   if (!s_.porous_zones.empty()) terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
@@ -285,8 +288,9 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   const bool viscous = s_.viscous;
   const Vec<D> gravity = s_.gravity;
   const double relaxation = s_.relaxation;
-  const double relaxation_step = s_.relaxation_step;
+  const double relaxation_step = s_.relaxation_step, relaxation_time = s_.relaxation_time;
   s_.relaxation_step = 0.0;  // the relaxation's own step, not a cut one
+  s_.relaxation_time = 0.0;
   s_.gravity.setZero();
   s_.viscous = false;
   s_.relaxation = std::max(relaxation, 0.2);
@@ -318,6 +322,7 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   s_.viscous = viscous;
   s_.relaxation = relaxation;
   s_.relaxation_step = relaxation_step;
+  s_.relaxation_time = relaxation_time;
   steps_ = steps;
   seconds_ = {};
   terms_ = {};
@@ -467,9 +472,10 @@ void IsphSolver<D>::solve_pressure(double dt) {
   // Without the scaling a CFL-cut step and a density error feed each other: the relaxation's
   // kick alpha delta h / dt raises the speed, the CFL limit cuts the step again (the dam break
   // at CFL 0.1 collapsed to a 2e-10 s step).
-  const double alpha = s_.relaxation_step > 0.0
-                           ? s_.relaxation * std::min(1.0, 2.0 * dt / s_.relaxation_step)
-                           : s_.relaxation;
+  double alpha = s_.relaxation_step > 0.0
+                     ? s_.relaxation * std::min(1.0, 2.0 * dt / s_.relaxation_step)
+                     : s_.relaxation;
+  if (s_.relaxation_time > 0.0) alpha = std::min(1.0, dt / s_.relaxation_time);
   const std::size_t n = p_.size();
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);

@@ -50,6 +50,13 @@ scene::Key fluid_section_schema() {
               "alpha of the density-relaxation source term (Eq. 20). The default comes from the "
               "hydrostatic and dam-break scans of docs/validation.md (the paper's 0.01 lets the "
               "interior compress by 1.7 %)"));
+  keys.push_back(Key::number("relaxation_time")
+                     .unit("s")
+                     .at_least(0)
+                     .fallback("0")
+                     .meaning("when > 0, replaces `relaxation`: alpha = dt / relaxation_time at "
+                              "every step (at most 1), so the density relaxation acts at the "
+                              "same rate whatever the step (docs/fluid.md)"));
   keys.push_back(
       Key::number("free_surface_threshold")
           .above(0)

@@ -125,6 +125,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   }
   s.smoothing_ratio = fluid["smoothing_ratio"].as<double>();
   s.relaxation = fluid["relaxation"].as<double>();
+  s.relaxation_time = fluid["relaxation_time"].as<double>();
   if (scene.root()["time"] && scene.root()["time"]["dt"])
     s.relaxation_step = scene.root()["time"]["dt"].as<double>();
   s.free_surface_threshold = fluid["free_surface_threshold"].as<double>();
@@ -266,9 +267,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
         text << scene.location(region, key) << "the fluid region overlaps the gate at "
              << to_string<D>(x);
         if (widened)
-          text << " (the gate is widened to " << layers << " particle layers, "
-               << layers * dx * 1e3 << " mm, at dx = " << dx
-               << " m: make it that thick or the spacing finer)";
+          text << " (the gate is widened to " << layers << " particle layers, " << layers * dx * 1e3
+               << " mm, at dx = " << dx << " m: make it that thick or the spacing finer)";
         throw IsphError(text.str());
       }
       candidates.push_back(x);

@@ -77,5 +77,43 @@ fluid:
   }
 }
 
+// fluid.relaxation_time tau replaces alpha by dt / tau: at dt = 2 ms, tau = 10 ms is alpha =
+// 0.2, and the pressures agree to round-off; at dt = 1 ms it is alpha = 0.1, which differs.
+TEST(SceneSetup, RelaxationTimeIsAlphaTimesTheStep) {
+  auto pressures = [](const std::string& relaxation, double dt) {
+    const std::string text = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.1, dt: )" + std::to_string(dt) +
+                             R"(}
+geometry:
+  tank: {min: [0, 0], max: [0.05, 0.1]}
+fluid:
+  executable: isph
+  particle_spacing: 0.005
+  )" + relaxation + R"(
+  regions:
+    - {min: [0, 0], max: [0.05, 0.05]}
+)";
+    auto solver = build_solver<2>(scene::Scene::parse(
+        text, "relax.yaml",
+        scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
+    for (int k = 0; k < 20; ++k) solver.step(dt);
+    return solver.particles().pressure;
+  };
+  const auto alpha = pressures("relaxation: 0.2", 2e-3);
+  const auto tau = pressures("relaxation_time: 0.01", 2e-3);
+  const auto tau_half_step = pressures("relaxation_time: 0.01", 1e-3);
+  const auto alpha_half_step = pressures("relaxation: 0.2", 1e-3);
+  double same = 0.0, differs = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < alpha.size(); ++i) {
+    same = std::max(same, std::abs(alpha[i] - tau[i]));
+    differs = std::max(differs, std::abs(tau_half_step[i] - alpha_half_step[i]));
+    scale = std::max(scale, std::abs(alpha[i]));
+  }
+  ASSERT_GT(scale, 100.0);
+  EXPECT_LT(same / scale, 1e-9);
+  EXPECT_GT(differs / scale, 1e-6);
+}
+
 }  // namespace
 }  // namespace cosim::isph

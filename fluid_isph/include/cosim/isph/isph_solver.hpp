@@ -70,6 +70,8 @@ struct IsphSettings {
   // cut shorter uses alpha 2 dt / relaxation_step, so the relaxation's velocity alpha delta h /
   // dt stops growing as the step shrinks. 0: alpha at every step.
   double relaxation_step = 0.0;
+  // s; > 0 replaces alpha by dt / relaxation_time at every step (at most 1).
+  double relaxation_time = 0.0;
   double free_surface_threshold = 0.97;  // <rho_bar> / rho0_bar below this: p = 0
   double cfl = 0.25;
   double shifting = 0.0;            // A of Fickian particle shifting; 0: off
