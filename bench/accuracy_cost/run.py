@@ -41,7 +41,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import run_frames  # noqa: E402
 
-COSIM = os.path.join(ROOT, "build", "bin", "cosim")
+# COSIM_BIN: the folder of the executables (the tests point it at their build).
+COSIM = os.path.join(os.environ.get("COSIM_BIN", os.path.join(ROOT, "build", "bin")), "cosim")
 G = 9.81
 
 

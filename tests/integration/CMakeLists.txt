@@ -33,7 +33,8 @@ set(CASES
   restart_coupled_bitwise
   integration_coupled_schemes_agree
   scene_refuses_to_mix_runs
-  scene_cli_refuses_bad_scene)
+  scene_cli_refuses_bad_scene
+  bench_accuracy_cost_pipeline)
 foreach(case ${CASES})
   string(REGEX REPLACE "^([a-z]+)_(.*)$" "\\1.\\2" test_name ${case})
   add_test(NAME ${test_name}

@@ -491,5 +491,36 @@ def scene_cli_refuses_bad_scene(bindir):
     run.cleanup()
 
 
+def bench_accuracy_cost_pipeline(bindir):
+    """The accuracy-cost sweep end to end on its cheapest case (the DEM restitution, 8 runs
+    through cosim): every run recorded, the errors and the observed order of velocity Verlet
+    right, the table and the Pareto figure written. Checks the tooling, not the timings."""
+    import csv
+    import subprocess
+    import tempfile
+    root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, COSIM_BIN=bindir)
+        out = subprocess.run(["/usr/bin/python3", os.path.join(root, "bench/accuracy_cost/run.py"),
+                              "--quick", "--cases", "restitution", "--out", os.path.join(tmp, "ac")],
+                             env=env, capture_output=True, text=True)
+        check(out.returncode == 0, "the sweep failed:\n" + out.stdout + out.stderr)
+        rows = list(csv.DictReader(open(os.path.join(tmp, "accuracy_cost.csv"))))
+        check(len(rows) == 8 and all(r["status"] == "ok" for r in rows),
+              "expected 8 finished runs: %s" % [(r["knob"], r["value"], r["status"]) for r in rows])
+        error = {(r["knob"], r["value"]): float(r["error"]) for r in rows}
+        check(error[("steps_per_contact", "100")] < 5e-4, "e at 100 steps per contact: %s" % error)
+        check(error[("steps_per_contact", "5")] > 10 * error[("steps_per_contact", "20")],
+              "the error does not fall with the step: %s" % error)
+        table = open(os.path.join(tmp, "accuracy_cost.md")).read()
+        order = [line for line in table.splitlines() if line.startswith("| restitution | steps_per_contact |")]
+        check(order and 1.8 < float(order[0].split("|")[3]) < 2.2, "observed order: %s" % order)
+        png = os.path.join(tmp, "pareto.png")
+        plot = subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts/plot"), "pareto",
+                               os.path.join(tmp, "accuracy_cost.csv"), "-o", png],
+                              capture_output=True, text=True)
+        check(plot.returncode == 0 and os.path.getsize(png) > 10000, "no figure: " + plot.stderr)
+
+
 if __name__ == "__main__":
     main(globals())
