@@ -72,7 +72,15 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
                                                  std::to_string(s_.relaxation) + ")");
   if (s_.viscous) terms.push_back("viscosity (Eq. 15)");
   if (s_.smagorinsky) terms.push_back("sub-particle-scale turbulence (Smagorinsky)");
-  if (!s_.porous_zones.empty()) terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
+  if (!s_.porous_zones.empty()) {
+    terms.push_back("porosity and Akbari resistance (Eqs. 6-10)");
+    bool all_clear = true;
+    for (const auto& z : s_.porous_zones) all_clear = all_clear && z.porosity >= 1.0;
+    if (all_clear)
+      terms.push_back(
+          "WARNING: every fluid.porous_zones entry has porosity 1: the resistance is zero there "
+          "and the porosity is computed for nothing; remove the zones to skip it");
+  }
   if (interaction_ && !solids_present()) {
     terms.push_back(
         "WARNING: fluid.interaction is set but the scene has no solids: no porosity, "

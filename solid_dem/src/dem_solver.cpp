@@ -145,6 +145,10 @@ std::vector<std::string> DemSolver<D>::active_terms() const {
     if (settings_.contact->friction > 0) terms.push_back("tangential spring with Coulomb slip");
     if (settings_.rotation && settings_.contact->rolling_friction > 0) {
       terms.push_back("rolling resistance");
+    } else if (settings_.contact->rolling_friction > 0) {
+      terms.push_back(
+          "WARNING: solid.contact.rolling_friction is set but solid.rotation is false: rolling "
+          "resistance acts on spins, so it is not computed");
     }
   }
   if (settings_.rotation) terms.push_back("rotation");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "../validation/coupled_loop.hpp"
 #include "hard_case.hpp"
@@ -64,6 +65,26 @@ Bounds run_to_end(validation::CoupledRun<D>& run, double t_end, double dt_max, d
   return b;
 }
 
+// A bed that should stay at rest, run to the scene's end (steps of 1 ms): the bounds and the
+// largest bead drift (m); prints the drift, the largest fluid speed and the bounds.
+std::pair<Bounds, double> run_at_rest(validation::CoupledRun<2>& run, const scene::Scene& scene,
+                                      const char* name, double d) {
+  const auto start = run.solid.particles().position;
+  const Bounds b = run_to_end(run, scene.root()["time"]["end"].as<double>(), 1e-3, d);
+  double drift = 0.0, fluid_speed = 0.0;
+  const auto& p = run.solid.particles();
+  for (std::size_t k = 0; k < p.size(); ++k)
+    drift = std::max(drift, (p.position[k] - start[k]).norm());
+  const auto& f = run.fluid.particles();
+  for (std::size_t i = 0; i < f.fluid_count; ++i)
+    fluid_speed = std::max(fluid_speed, (f.velocity[i] / f.porosity[i]).norm());
+  std::printf(
+      "%s: largest bead drift %.4f d, fluid speed %.4f m/s, mean density error <= %.4f, |p| <= "
+      "%.0f Pa\n",
+      name, drift / d, fluid_speed, b.worst_density, b.worst_pressure);
+  return {b, drift};
+}
+
 // Not met yet (docs/validation.md): single-particle pressure spikes reach 10 kPa, 23 rho g H,
 // and the total energy rises at the impact by 8 % of the beads' released potential energy.
 TEST(CoupledHardCases, DISABLED_BeadCloudFallsIntoStillWater) {
@@ -98,20 +119,8 @@ TEST(CoupledHardCases, DISABLED_DenseBedRestsUnderStillWater) {
   for (auto& v : poured.particles().velocity) v.setZero();
   for (auto& w : poured.particles().angular_velocity) w.setZero();
   validation::CoupledRun<2> run(scene, std::move(poured));
-  const auto start = run.solid.particles().position;
   const double d = 2.7e-3;
-  const Bounds b = run_to_end(run, scene.root()["time"]["end"].as<double>(), 1e-3, d);
-  double drift = 0.0, fluid_speed = 0.0;
-  const auto& p = run.solid.particles();
-  for (std::size_t k = 0; k < p.size(); ++k)
-    drift = std::max(drift, (p.position[k] - start[k]).norm());
-  const auto& f = run.fluid.particles();
-  for (std::size_t i = 0; i < f.fluid_count; ++i)
-    fluid_speed = std::max(fluid_speed, (f.velocity[i] / f.porosity[i]).norm());
-  std::printf(
-      "dense bed: largest bead drift %.4f d, fluid speed %.4f m/s, mean density error "
-      "<= %.4f, |p| <= %.0f Pa\n",
-      drift / d, fluid_speed, b.worst_density, b.worst_pressure);
+  const auto [b, drift] = run_at_rest(run, scene, "dense bed", d);
   EXPECT_LT(drift, 0.05 * d) << "beads creep";
   EXPECT_LT(b.worst_density, 0.01);
   EXPECT_LT(b.worst_pressure, 5.0 * 1000.0 * 9.81 * 0.05);
@@ -174,20 +183,8 @@ TEST(CoupledHardCases, JetOfBeadsIntoStillWater) {
 TEST(CoupledHardCases, BeadsRestingOnTheFloorStayPut) {
   const auto scene = load_hard_case("beads_resting_on_floor.yaml");
   validation::CoupledRun<2> run(scene);
-  const auto start = run.solid.particles().position;
   const double d = 2.7e-3;
-  const Bounds b = run_to_end(run, scene.root()["time"]["end"].as<double>(), 1e-3, d);
-  double drift = 0.0, fluid_speed = 0.0;
-  const auto& p = run.solid.particles();
-  for (std::size_t k = 0; k < p.size(); ++k)
-    drift = std::max(drift, (p.position[k] - start[k]).norm());
-  const auto& f = run.fluid.particles();
-  for (std::size_t i = 0; i < f.fluid_count; ++i)
-    fluid_speed = std::max(fluid_speed, (f.velocity[i] / f.porosity[i]).norm());
-  std::printf(
-      "beads on the floor: largest drift %.4f d, fluid speed %.4f m/s, mean density error "
-      "<= %.4f, |p| <= %.0f Pa\n",
-      drift / d, fluid_speed, b.worst_density, b.worst_pressure);
+  const auto [b, drift] = run_at_rest(run, scene, "beads on the floor", d);
   EXPECT_LT(drift, 0.05 * d) << "beads creep";
   EXPECT_LT(b.worst_density, 0.01);
   // Single-particle noise of a few rho g H (docs/validation.md); a blow-up is far above.

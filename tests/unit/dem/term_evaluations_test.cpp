@@ -91,3 +91,23 @@ TEST(EffectsOnDemand, BuoyancyAndMovingWalls) {
 TEST(EffectsOnDemand, WithoutAContactLawNoContactTermRuns) {
   expect_terms({.contacts = false, .friction = 0.2, .gate = true}, {});
 }
+
+// Asking for a term the settings cannot use is said at start.
+TEST(EffectsOnDemand, RollingResistanceWithoutRotationIsAWarning) {
+  ContactLaw law;
+  law.normal_stiffness = 1000.0;
+  law.restitution = 0.5;
+  law.rolling_friction = 0.05;
+  DemSettings<2> s;
+  s.contact = law;
+  s.rotation = false;
+  ParticleStore<2> p;
+  p.add(1, Vec<2>(0.0, 0.0), Vec<2>::Zero(), 2.7e-3, 2500);
+  const auto terms = DemSolver<2>(s, std::move(p), {}).active_terms();
+  bool warned = false;
+  for (const auto& t : terms)
+    warned = warned || t.find(
+                           "WARNING: solid.contact.rolling_friction is set but "
+                           "solid.rotation is false") == 0;
+  EXPECT_TRUE(warned);
+}

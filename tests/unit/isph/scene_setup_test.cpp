@@ -115,5 +115,29 @@ fluid:
   EXPECT_GT(differs / scale, 1e-6);
 }
 
+// A porous zone of porosity 1 resists nothing: said at start.
+TEST(SceneSetup, PorousZoneOfPorosityOneIsAWarning) {
+  const std::string text = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.01, dt: 1.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.05, 0.1]}
+fluid:
+  executable: isph
+  particle_spacing: 0.005
+  regions:
+    - {min: [0, 0], max: [0.05, 0.05]}
+  porous_zones:
+    - {min: [0, 0], max: [0.05, 0.02], porosity: 1.0, d50: 0.01}
+)";
+  const auto solver = build_solver<2>(scene::Scene::parse(
+      text, "zone.yaml",
+      scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
+  bool warned = false;
+  for (const auto& t : solver.active_terms())
+    warned = warned || t.find("WARNING: every fluid.porous_zones entry has porosity 1") == 0;
+  EXPECT_TRUE(warned);
+}
+
 }  // namespace
 }  // namespace cosim::isph
