@@ -1,7 +1,7 @@
 # Hard case: the water column of the glass-bead dam break without beads, behind a gate that
 # starts at 0.68 m/s from rest at t = 0 (an impulsive start: the wall velocity jumps). With
-# particle shifting, as in the main job: without it, particles squeezed under the rising gate's
-# edge are shot out at tens of m/s at t = 0.16 s and the run stops on fluid.max_speed.
+# particle shifting, as in the main job: without it, a particle of the surge 3 cm past the gate
+# is shot out at 34 m/s at t = 0.16 s and the run stops on fluid.max_speed.
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.3, dt: 1.0e-4}
