@@ -397,6 +397,11 @@ def integration_isph_fluid_only(bindir):
     check(np.all(metrics["fluidppe_iterations"] >= 1), "no PPE iterations recorded")
     frames = os.listdir(os.path.join(run.run_dir, "frames"))
     check("fluid.xdmf" in frames and "fluid_000005.h5" in frames, "frames: %s" % sorted(frames))
+    # Every setting of the run in one file, the defaults the scene left out marked.
+    settings = open(os.path.join(run.run_dir, "settings.yaml")).read()
+    check("  kernel: wendland_c2  # default\n" in settings and "# default" not in
+          settings.split("particle_spacing:")[1].split("\n")[0], "settings.yaml:\n" + settings)
+    run.expect_log("every setting, defaults marked:")
     run.cleanup()
 
 
@@ -430,7 +435,8 @@ def integration_coupled_schemes_agree(bindir):
     serial()
     serial.expect_exit(0)
     serial.expect_log("drag on the solids and its reaction: blended",
-                      "buoyancy on the solids: -V_s grad p", "initial particle relaxation")
+                      "buoyancy on the solids: -V_s grad p", "initial particle relaxation",
+                      "DEM substeps per coupling step")
     text = open(serial.scene).read()
     with open(serial.scene, "w") as out:
         out.write(text.replace("scheme: serial", "scheme: parallel, subcycles: 12"))
