@@ -51,7 +51,9 @@ import csv, glob, os, sys
 import numpy as np
 out = sys.argv[1]
 rows = []
-for run in sorted(glob.glob(os.path.join(out, "*_t[12]"))):
+names = ("dam2d_40k", "dam2d_160k", "dam3d_125k")  # the runs above; older folders are ignored
+for run in sorted(p for p in glob.glob(os.path.join(out, "*_t[12]"))
+                  if os.path.basename(p).rsplit("_", 1)[0] in names):
     m = np.genfromtxt(os.path.join(run, "metrics.csv"), delimiter=",", names=True)
     n = int(m["fluidppe_unknowns"].max())
     wall = m["wall_fluid"][1:].sum()  # the first step includes start-up
