@@ -21,7 +21,7 @@ The packed bed (Ergun) is not swept: its bed is moved kinematically by the in-pr
 (validation.coupled.PackedBed), which no scene can express, and the model misses it by +55 %
 at every setting tried (docs/validation.md).
 
-  bench/accuracy_cost/run.py --quick        about 10 minutes on 2 cores
+  bench/accuracy_cost/run.py --quick        about 5 minutes on 2 cores (full: about 9)
   bench/accuracy_cost/run.py                the full sweep (docs/accuracy-cost.md: run time)
   bench/accuracy_cost/run.py --cases dam_break,settling
 """
@@ -347,7 +347,7 @@ def summary_markdown(rows, orders):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--quick", action="store_true", help="the short sweep (about 10 minutes)")
+    parser.add_argument("--quick", action="store_true", help="the short sweep (about 5 minutes)")
     parser.add_argument("--cases", default="", help="comma-separated subset of the cases")
     parser.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "accuracy_cost"))
     parser.add_argument("--reuse", action="store_true",
