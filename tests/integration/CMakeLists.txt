@@ -28,6 +28,7 @@ set(CASES
   restart_isph_bitwise
   integration_isph_fluid_only
   fault_isph_ppe_not_converging
+  fault_isph_speed_bound
   fault_isph_region_outside_tank
   restart_from_an_older_checkpoint
   restart_coupled_bitwise

@@ -414,6 +414,15 @@ def fault_isph_ppe_not_converging(bindir):
     run.cleanup()
 
 
+def fault_isph_speed_bound(bindir):
+    run = _fault(bindir, "isph_speed_bound.yaml", 3, "fluid partner 'isph'",
+                 "exceeds the bound 0.6 m/s (fluid.max_speed)", "likely cause", "state dumped to")
+    dumps = [f for f in os.listdir(os.path.join(run.run_dir, "frames")) if f.startswith("failure_fluid")]
+    check(dumps, "no state dump was written")
+    expect_readable_checkpoint(run)
+    run.cleanup()
+
+
 def fault_isph_region_outside_tank(bindir):
     run = _fault(bindir, "isph_region_outside_tank.yaml", 3,
                  "isph_region_outside_tank.yaml:11:7: key 'fluid.regions[0]'",
