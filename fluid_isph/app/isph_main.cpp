@@ -99,7 +99,7 @@ class SessionD : public protocol::PartnerSession {
     take_solids(request.solids());
     const auto start = std::chrono::steady_clock::now();
     const IsphPhaseSeconds before = solver_.phase_seconds();
-    const auto terms_before = solver_.term_times().entries();
+    const TermTimes terms_before = solver_.term_times();
     try {
       solver_.step(request.dt());
     } catch (const IsphError& e) {
@@ -127,11 +127,8 @@ class SessionD : public protocol::PartnerSession {
     stat("seconds_other", after.other - before.other);
     // Time per physical term this step (only the terms the scene names appear).
     for (const auto& term : solver_.term_times().entries()) {
-      double previous = 0.0;
-      for (const auto& e : terms_before) {
-        if (e.name == term.name) previous = e.seconds;
-      }
-      protocol::add_stat(reply, ("term_seconds." + term.name).c_str(), term.seconds - previous);
+      protocol::add_stat(reply, ("term_seconds." + term.name).c_str(),
+                         term.seconds - terms_before.seconds(term.name));
     }
     reply.set_compute_seconds(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

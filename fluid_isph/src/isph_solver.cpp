@@ -293,15 +293,12 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   const double dt = 0.05 * std::sqrt(kernel_.h() / std::max(s_.gravity.norm(), 1e-12));
   const double time = time_;
   const std::uint64_t steps = steps_;
-  const bool viscous = s_.viscous;
-  const Vec<D> gravity = s_.gravity;
-  const double relaxation = s_.relaxation;
-  const double relaxation_step = s_.relaxation_step, relaxation_time = s_.relaxation_time;
+  const IsphSettings<D> scene_settings = s_;
   s_.relaxation_step = 0.0;  // the relaxation's own step, not a cut one
   s_.relaxation_time = 0.0;
   s_.gravity.setZero();
   s_.viscous = false;
-  s_.relaxation = std::max(relaxation, 0.2);
+  s_.relaxation = std::max(scene_settings.relaxation, 0.2);
   // The particles keep the velocities they started with (a region's initial velocity).
   const std::vector<Vec<D>> initial_velocity(
       p_.velocity.begin(), p_.velocity.begin() + static_cast<long>(p_.fluid_count));
@@ -326,11 +323,7 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
     p_.pressure[i] = 0.0;
     p_.velocity[i] = initial_velocity[i];
   }
-  s_.gravity = gravity;
-  s_.viscous = viscous;
-  s_.relaxation = relaxation;
-  s_.relaxation_step = relaxation_step;
-  s_.relaxation_time = relaxation_time;
+  s_ = scene_settings;
   steps_ = steps;
   seconds_ = {};
   terms_ = {};
@@ -512,7 +505,6 @@ void IsphSolver<D>::solve_pressure(double dt) {
       const std::size_t j = static_cast<std::size_t>(nbr_[k]);
       const Vec<D> grad = nbr_f_[k] * nbr_r_[k];
       const double rho_j = kernel_density_[j];
-      const double shape = nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
       double c;
       if (volume_form) {
         // Where the porosity, and with it the particle volume V = m / rho_bar, varies (a bed
@@ -522,6 +514,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
         // Laplacian row is multiplied by V_i, so the matrix stays symmetric.
         const double volume_j = p_.mass[j] / rho_j;
         divergence += volume_j * (predicted_[j] - predicted_[i]).dot(grad);
+        const double shape = nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
         c = 2.0 * volume_i * volume_j * shape;
       } else {
         divergence += p_.mass[j] * (predicted_[j] - predicted_[i]).dot(grad);

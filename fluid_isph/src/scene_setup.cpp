@@ -257,6 +257,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
         throw IsphError(text.str());
       }
     }
+    const Vec<D> velocity = scene::as_vec<D>(region["velocity"]);
     for (const auto& x : lattice<D>(rlo, rhi, dx)) {
       // A particle closer than dx/2 to the gate overlaps it (to round-off: a region may end
       // exactly at the gate face).
@@ -272,7 +273,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
         throw IsphError(text.str());
       }
       candidates.push_back(x);
-      candidate_velocity.push_back(scene::as_vec<D>(region["velocity"]));
+      candidate_velocity.push_back(velocity);
     }
   }
   std::vector<Vec<D>> boundary_x;

@@ -10,6 +10,12 @@
 namespace cosim::isph {
 namespace {
 
+// A 2D fluid solver from a scene's text (`name` is the file name the errors quote).
+IsphSolver<2> solver_from(const std::string& text, const std::string& name) {
+  return build_solver<2>(scene::Scene::parse(
+      text, name, scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
+}
+
 IsphSolver<2> build(const std::string& tank_width) {
   const std::string text = R"(dimension: 2
 gravity: [0, -9.81]
@@ -24,10 +30,7 @@ fluid:
     - {min: [0, 0], max: [)" +
                            tank_width + R"(, 0.05]}
 )";
-  const auto scene = scene::Scene::parse(
-      text, "gap.yaml",
-      scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
-  return build_solver<2>(scene);
+  return solver_from(text, "gap.yaml");
 }
 
 TEST(SceneSetup, RefusesARegionThatLeavesAGapAtASideWall) {
@@ -58,10 +61,7 @@ fluid:
     - {min: [0, 0], max: [0.1, 0.02]}
     - {min: [0.05, 0.06], max: [0.06, 0.07], velocity: [0.5, 0]}
 )";
-  const auto scene = scene::Scene::parse(
-      text, "jet.yaml",
-      scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
-  auto solver = build_solver<2>(scene);
+  auto solver = solver_from(text, "jet.yaml");
   const auto& p = solver.particles();
   int moving = 0;
   for (std::size_t i = 0; i < p.fluid_count; ++i)
@@ -94,9 +94,7 @@ fluid:
   regions:
     - {min: [0, 0], max: [0.05, 0.05]}
 )";
-    auto solver = build_solver<2>(scene::Scene::parse(
-        text, "relax.yaml",
-        scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
+    auto solver = solver_from(text, "relax.yaml");
     for (int k = 0; k < 20; ++k) solver.step(dt);
     return solver.particles().pressure;
   };
@@ -130,9 +128,7 @@ fluid:
   porous_zones:
     - {min: [0, 0], max: [0.05, 0.02], porosity: 1.0, d50: 0.01}
 )";
-  const auto solver = build_solver<2>(scene::Scene::parse(
-      text, "zone.yaml",
-      scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
+  const auto solver = solver_from(text, "zone.yaml");
   bool warned = false;
   for (const auto& t : solver.active_terms())
     warned = warned || t.find("WARNING: every fluid.porous_zones entry has porosity 1") == 0;

@@ -36,6 +36,7 @@ void run_to(IsphSolver<2>& solver, double t_end, double dt_max) {
 TEST(Ppe, SolversAgree) {
   std::vector<std::vector<double>> pressures;
   for (const char* solver : {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab", "cg_amg"}) {
+    if (!ppe_solver_available(ppe_solver_from_name(solver))) continue;  // a build without hypre
     const auto scene = cosim::validation::load_config(
         "isph_hydrostatic.yaml", schema(),
         {{"particle_spacing: 0.005",

@@ -39,6 +39,11 @@ class TermTimes {
       if (e.name == term) return e.calls;
     return 0;
   }
+  double seconds(std::string_view term) const {
+    for (const auto& e : entries_)
+      if (e.name == term) return e.seconds;
+    return 0.0;
+  }
   const std::vector<Entry>& entries() const { return entries_; }
 
  private:
