@@ -794,7 +794,10 @@ void IsphSolver<D>::step(double dt) {
   auto t0 = Clock::now();
   if (porous()) terms_.time("porosity", [&] { update_porosity(); });
   update_density_and_surface();
-  if (solids_present()) terms_.time("solid_forces", [&] { update_exchange(); });
+  if (solids_present())
+    terms_.time("solid_forces", [&] { update_exchange(); });
+  else
+    reaction_.clear();  // solids gone: no reaction left over from their last step
   predict(dt);
   seconds_.other += since(t0);
   solve_pressure(dt);
