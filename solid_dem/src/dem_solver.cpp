@@ -23,15 +23,6 @@ double immersed_volume(double r, double depth) {
   return M_PI * h * h * (3.0 * r - h) / 3.0;
 }
 
-template <int D>
-const HistoryEntry<D>* find_history(const std::vector<HistoryEntry<D>>& entries,
-                                    std::uint64_t partner) {
-  for (const auto& e : entries) {
-    if (e.partner == partner) return &e;
-  }
-  return nullptr;
-}
-
 // Force and torque on particle `i` of one contact, from the relative velocity of the contact
 // points. Written so that the same contact evaluated from the partner's side gives exactly the
 // negated force (every operation has a mirrored, bit-identical counterpart): momentum is
@@ -46,9 +37,9 @@ struct ContactResult {
 
 template <int D>
 ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared& damping,
-                               bool rotation, const Vec<D>& n, double overlap, double reduced_mass,
+                               bool rotation, const Vec<D>& n, double overlap, double root_mass,
                                const Vec<D>& v_rel, double arm, const Spin<D>& w_rel,
-                               double rolling_radius, HistoryEntry<D>* spring, double h,
+                               double rolling_radius, Spring<D>* spring, double h,
                                double verlet_step) {
   const double v_n = v_rel.dot(n);
   double f_n = 0.0;
@@ -61,41 +52,47 @@ ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared
     // depend on the phase of the first touch (4 % for e = 0.1 at 100 steps per contact).
     const double rate = -v_n;  // d(overlap)/dt
     const double half = 0.5 * verlet_step;
-    double a = -half, b = half;
-    if (rate > 0.0) {
-      a = std::max(a, -overlap / rate);
-    } else if (rate < 0.0) {
-      b = std::min(b, -overlap / rate);
-    } else if (overlap <= 0.0) {
-      b = a;
+    const double eta = damping.normal_factor * root_mass;
+    if (overlap >= std::abs(rate) * half) {  // in contact over the whole interval
+      f_n = law.normal_stiffness * overlap + eta * rate;
+    } else {
+      double a = -half, b = half;
+      if (rate > 0.0) {
+        a = std::max(a, -overlap / rate);
+      } else if (rate < 0.0) {
+        b = std::min(b, -overlap / rate);
+      } else if (overlap <= 0.0) {
+        b = a;
+      }
+      if (b <= a) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
+      const double spring =
+          law.normal_stiffness * (overlap * (b - a) + rate * 0.5 * (b * b - a * a));
+      f_n = (spring + eta * rate * (b - a)) / verlet_step;
     }
-    if (b <= a) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
-    const double spring = law.normal_stiffness * (overlap * (b - a) + rate * 0.5 * (b * b - a * a));
-    const double root_mass = std::sqrt(reduced_mass);
-    const double dashpot = damping.normal_factor * root_mass * rate * (b - a);
-    f_n = (spring + dashpot) / verlet_step;
   } else {
     if (overlap <= 0.0) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
     // Eq. 30 with the signed normal velocity (the paper's |v_n| would push on approach too).
-    f_n = law.normal_stiffness * overlap - damping.normal_factor * std::sqrt(reduced_mass) * v_n;
+    f_n = law.normal_stiffness * overlap - damping.normal_factor * root_mass * v_n;
   }
   ContactResult<D> r{f_n * n, Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
   if (spring != nullptr) {
     const Vec<D> v_t = v_rel - v_n * n;
     Vec<D>& xi = spring->xi;
     // Keep the spring in the current tangent plane, with its length.
-    const double length = xi.norm();
-    xi -= xi.dot(n) * n;
-    const double projected = xi.norm();
-    if (projected > 0.0) xi *= length / projected;
+    const double length2 = xi.squaredNorm();
+    if (length2 > 0.0) {
+      xi -= xi.dot(n) * n;
+      const double projected2 = xi.squaredNorm();
+      if (projected2 > 0.0) xi *= std::sqrt(length2 / projected2);
+    }
     xi += v_t * h;
     // Eq. 31 corrected: tangential stiffness and displacement, capped by Coulomb.
-    const double eta_t = damping.tangential_factor * std::sqrt(reduced_mass);
+    const double eta_t = damping.tangential_factor * root_mass;
     Vec<D> f_t = -law.tangential_stiffness * xi - eta_t * v_t;
     const double limit = law.friction * std::abs(f_n);
-    const double magnitude = f_t.norm();
-    if (magnitude > limit) {
-      f_t *= limit / magnitude;
+    const double magnitude2 = f_t.squaredNorm();
+    if (magnitude2 > limit * limit) {
+      f_t *= limit / std::sqrt(magnitude2);
       xi = -(f_t + eta_t * v_t) / law.tangential_stiffness;
     }
     r.force += f_t;
@@ -117,8 +114,7 @@ ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared
 template <int D>
 DemSolver<D>::DemSolver(DemSettings<D> settings, ParticleStore<D> particles, WallSet<D> walls)
     : settings_(std::move(settings)), p_(std::move(particles)), walls_(std::move(walls)) {
-  history_.resize(p_.size());
-  next_history_.resize(p_.size());
+  history_.set_wall_count(p_.size(), walls_.size());
   for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
 }
 
@@ -214,35 +210,39 @@ void DemSolver<D>::compute_forces(double h) {
   const bool rotation = settings_.rotation;
   const double t = time_;
 
-  // Pass 1: each pair once, by its lower index, into its own slot. The owner keeps the
-  // tangential spring. Pass 2: every particle sums the slots of its pairs, lower partners
-  // first, in index order, so the sums do not depend on when the list was built.
+  // Pass 1: each pair once, by its lower index, which keeps the tangential spring, sums its
+  // own side and leaves the partner's side in the pair's slot. Pass 2: every particle sums the
+  // slots in which it is the partner, in index order, so the sums do not depend on when the
+  // list was built.
   const std::size_t pairs = list_.size();
   pair_force_.resize(pairs);
-  pair_torque_i_.resize(pairs);
   pair_torque_j_.resize(pairs);
-  pair_active_.assign(pairs, 0);
+  pair_active_.resize(pairs);
+  own_force_.resize(n);
+  own_torque_.resize(n);
   const bool rolling = contacts && rotation && law.rolling_friction > 0.0;
   std::uint64_t normal_calls = 0, friction_calls = 0, rolling_calls = 0;
 #pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls)
   for (std::size_t i = 0; i < n; ++i) {
-    auto& next = next_history_[i];
-    next.clear();
     if (!contacts) continue;
-    const auto& old = history_[i];
     const Vec<D> xi_pos = p_.position[i];
     const double ri = p_.radius[i];
+    Vec<D> own_force = Vec<D>::Zero();
+    Spin<D> own_torque = Spin<D>::Zero();
     for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
       const std::size_t j = list_[k];
       const Vec<D> d = xi_pos - p_.position[j];
       const double reach = ri + p_.radius[j];
       const double dist2 = d.squaredNorm();
-      if (dist2 >= (reach + skin) * (reach + skin)) continue;
+      Spring<D>& slot = history_.pair(k);
+      pair_active_[k] = 0;
+      // Coincident centres have no normal direction (refused at setup).
+      if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
+        slot.touching = false;
+        continue;
+      }
       const double dist = std::sqrt(dist2);
-      if (dist == 0.0) continue;  // coincident centres: no normal direction (refused at setup)
-      const Vec<D> nrm = d / dist;
-      const double mi = p_.mass[i], mj = p_.mass[j];
-      const double reduced = mi * mj / (mi + mj);
+      const Vec<D> nrm = d * (1.0 / dist);
       const double overlap = reach - dist;
       // The contact point is the middle of the overlap: the two lever arms add up to the
       // distance of the centres, so friction conserves angular momentum exactly.
@@ -254,25 +254,30 @@ void DemSolver<D>::compute_forces(double h) {
         v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
         w_rel = spin[i] - spin[j];
       }
-      HistoryEntry<D>* spring = nullptr;
+      Spring<D>* spring = nullptr;
       if (overlap > 0.0 && law.friction > 0.0) {
-        const auto* previous = find_history(old, p_.id[j]);
-        next.push_back(previous ? *previous : HistoryEntry<D>{p_.id[j], Vec<D>::Zero()});
-        spring = &next.back();
+        if (!slot.touching) slot = {Vec<D>::Zero(), true};
+        spring = &slot;
+      } else {
+        slot.touching = false;
       }
-      const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, reduced, v_rel, arm_i,
-                                      w_rel, ri * p_.radius[j] / reach, spring, h, verlet_h);
+      const auto r =
+          contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k], v_rel, arm_i,
+                           w_rel, ri * p_.radius[j] / reach, spring, h, verlet_h);
       ++normal_calls;
       if (spring != nullptr) ++friction_calls;
       if (rolling) ++rolling_calls;
+      own_force += r.force;
+      own_torque += r.torque;
       pair_force_[k] = r.force;
-      pair_torque_i_[k] = r.torque;
       // The partner: the negated force, and the moment of the negated tangential force about
       // its own centre (lever arm_j along +n), with the opposite rolling torque.
       pair_torque_j_[k] =
           rotation ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling) : Spin<D>::Zero();
       pair_active_[k] = 1;
     }
+    own_force_[i] = own_force;
+    own_torque_[i] = own_torque;
   }
 
   const bool buoyancy = settings_.buoyancy && g_norm > 0.0;
@@ -296,16 +301,11 @@ void DemSolver<D>::compute_forces(double h) {
         f -= pair_force_[k];
         torque += pair_torque_j_[k];
       }
-      for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
-        if (!pair_active_[k]) continue;
-        f += pair_force_[k];
-        torque += pair_torque_i_[k];
-      }
-      auto& next = next_history_[i];
-      const auto& old = history_[i];
+      f += own_force_[i];
+      torque += own_torque_[i];
       const Vec<D> xi_pos = p_.position[i];
       const double ri = p_.radius[i];
-      std::uint64_t wall_index = 0;
+      std::size_t wall_index = 0;
       auto wall = [&](const WallContact<D>& c) {
         const double arm = ri - 0.5 * std::max(0.0, c.overlap);
         Vec<D> v_rel = vel[i] - c.wall_velocity;
@@ -314,15 +314,17 @@ void DemSolver<D>::compute_forces(double h) {
           v_rel -= spin_cross<D>(arm * spin[i], c.normal);
           w_rel = spin[i];
         }
-        HistoryEntry<D>* spring = nullptr;
+        Spring<D>& slot = history_.wall(i, wall_index);
+        Spring<D>* spring = nullptr;
         if (c.overlap > 0.0 && law.friction > 0.0) {
-          const std::uint64_t key = kWallKey | wall_index;
-          const auto* previous = find_history(old, key);
-          next.push_back(previous ? *previous : HistoryEntry<D>{key, Vec<D>::Zero()});
-          spring = &next.back();
+          if (!slot.touching) slot = {Vec<D>::Zero(), true};
+          spring = &slot;
+        } else {
+          slot.touching = false;
         }
-        const auto r = contact_force<D>(law, damping, rotation, c.normal, c.overlap, p_.mass[i],
-                                        v_rel, arm, w_rel, ri, spring, h, verlet_h);
+        const auto r =
+            contact_force<D>(law, damping, rotation, c.normal, c.overlap, std::sqrt(p_.mass[i]),
+                             v_rel, arm, w_rel, ri, spring, h, verlet_h);
         ++normal_calls;
         if (spring != nullptr) ++friction_calls;
         if (rolling) ++rolling_calls;
@@ -331,19 +333,26 @@ void DemSolver<D>::compute_forces(double h) {
       };
       WallContact<D> c;
       for (const auto& plane : walls_.planes) {
-        if (plane.touch(xi_pos, ri, c, skin)) wall(c);
+        if (plane.touch(xi_pos, ri, c, skin)) {
+          wall(c);
+        } else {
+          history_.wall(i, wall_index).touching = false;
+        }
         ++wall_index;
       }
       for (const auto& box : walls_.boxes) {
         ++moving_wall_calls;
-        if (box.touch(xi_pos, ri, t, c, skin)) wall(c);
+        if (box.touch(xi_pos, ri, t, c, skin)) {
+          wall(c);
+        } else {
+          history_.wall(i, wall_index).touching = false;
+        }
         ++wall_index;
       }
     }
     p_.force[i] = f;
     p_.torque[i] = torque;
   }
-  std::swap(history_, next_history_);
   terms_.count("normal_contact", normal_calls);
   terms_.count("friction", friction_calls);
   terms_.count("rolling_resistance", rolling_calls);
@@ -371,6 +380,9 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
   list_skin_ = skin;
   list_reference_ = p_.position;
   grid_.build(p_.position, 2.0 * max_radius_ + skin);
+  std::vector<std::size_t> old_start, old_list;
+  old_start.swap(list_start_);
+  old_list.swap(list_);
   std::vector<std::vector<std::size_t>> partners(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -390,6 +402,16 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
   for (std::size_t i = 0; i < n; ++i)
     std::copy(partners[i].begin(), partners[i].end(),
               list_.begin() + static_cast<long>(list_start_[i]));
+  history_.take_over({old_start, old_list}, {list_start_, list_});
+  // Square roots of the reduced masses, for the dashpots: fixed while the list lives.
+  pair_root_mass_.resize(list_.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+      const double mi = p_.mass[i], mj = p_.mass[list_[k]];
+      pair_root_mass_[k] = std::sqrt(mi * mj / (mi + mj));
+    }
+  }
   // Reverse index: for each particle the slots of the pairs in which it is the higher index,
   // in increasing order of the lower one.
   reverse_start_.assign(n + 1, 0);
@@ -538,9 +560,7 @@ EnergySummary DemSolver<D>::energy() const {
   for_each_overlap([&](std::size_t, std::size_t, double overlap) { spring(overlap); },
                    [&](std::size_t, double overlap) { spring(overlap); });
   // Each tangential spring is held once (by the lower index, or by the particle at a wall).
-  for (const auto& entries : history_) {
-    for (const auto& h : entries) e.elastic += 0.5 * law.tangential_stiffness * h.xi.squaredNorm();
-  }
+  e.elastic += history_.elastic_energy(law.tangential_stiffness);
   return e;
 }
 
@@ -590,7 +610,8 @@ void DemSolver<D>::write_state(io::StateWriter& file) const {
   // The contact history, flattened: per particle a count, then partner keys and springs.
   std::vector<std::uint64_t> counts, partners;
   std::vector<double> springs;
-  for (const auto& entries : history_) {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const auto entries = springs_of(i);
     counts.push_back(entries.size());
     for (const auto& e : entries) {
       partners.push_back(e.partner);
@@ -632,17 +653,40 @@ void DemSolver<D>::read_state(const io::StateReader& file) {
   if (counts.size() != p_.size() || springs.size() != partners.size() * D) {
     throw DemError("checkpoint '" + file.path() + "': the contact history is inconsistent");
   }
+  std::vector<std::vector<HistoryEntry<D>>> entries(p_.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    history_[i].clear();
     for (std::uint64_t c = 0; c < counts[i]; ++c, ++k) {
       if (k >= partners.size())
         throw DemError("checkpoint '" + file.path() + "': history truncated");
       HistoryEntry<D> e{partners[k], Vec<D>::Zero()};
       for (int a = 0; a < D; ++a) e.xi(a) = springs[k * D + a];
-      history_[i].push_back(e);
+      entries[i].push_back(e);
     }
   }
+  // The springs live in the slots of the neighbour list: build it for the restored positions.
+  list_start_.clear();
+  list_.clear();
+  if (settings_.contact) update_neighbour_list(0.0);
+  std::size_t bad_particle = 0;
+  std::uint64_t bad_key = 0;
+  if (!history_.restore(entries, {list_start_, list_}, p_.id, bad_particle, bad_key)) {
+    std::ostringstream text;
+    text << "checkpoint '" << file.path() << "': DEM particle id " << p_.id[bad_particle]
+         << " holds a tangential spring with ";
+    if (bad_key & kWallKey) {
+      text << "wall " << (bad_key & ~kWallKey) << ", but the scene has " << walls_.size()
+           << " walls";
+    } else {
+      text << "particle id " << bad_key << ", which is not a particle near it";
+    }
+    throw DemError(text.str());
+  }
+}
+
+template <int D>
+std::vector<HistoryEntry<D>> DemSolver<D>::springs_of(std::size_t i) const {
+  return history_.entries(i, {list_start_, list_}, p_.id);
 }
 
 template class DemSolver<2>;

@@ -130,7 +130,7 @@ TEST(DemSolver, WithoutContactsParticlesPassThrough) {
   EXPECT_TRUE(std::isinf(solver.stable_dt()));
   solver.advance(0.02, 100);
   EXPECT_NEAR(solver.particles().position[0](0), 0.02, 1e-12);
-  EXPECT_EQ(solver.history()[0].size(), 0u);
+  EXPECT_EQ(solver.springs_of(0).size(), 0u);
 }
 
 TEST(DemSolver, ContactHistoryIsKeptByPartnerId) {
@@ -144,10 +144,10 @@ TEST(DemSolver, ContactHistoryIsKeptByPartnerId) {
   DemSolver<2> solver(s, std::move(p), {});
   solver.advance(10 * solver.stable_dt(), 10);
   // The pair is evaluated once, by its lower index, which holds the spring.
-  ASSERT_EQ(solver.history()[0].size(), 1u);
-  EXPECT_EQ(solver.history()[0][0].partner, 9u);
-  EXPECT_EQ(solver.history()[1].size(), 0u);
-  EXPECT_GT(solver.history()[0][0].xi.norm(), 0.0);
+  ASSERT_EQ(solver.springs_of(0).size(), 1u);
+  EXPECT_EQ(solver.springs_of(0)[0].partner, 9u);
+  EXPECT_EQ(solver.springs_of(1).size(), 0u);
+  EXPECT_GT(solver.springs_of(0)[0].xi.norm(), 0.0);
 }
 
 TEST(DemSolver, StateRoundTripIsBitwise) {

@@ -11,6 +11,7 @@
 
 #include "cosim/common/cell_grid.hpp"
 #include "cosim/common/term_times.hpp"
+#include "cosim/dem/contact_history.hpp"
 #include "cosim/dem/contact_law.hpp"
 #include "cosim/dem/particle_store.hpp"
 #include "cosim/dem/walls.hpp"
@@ -46,15 +47,6 @@ struct DemSettings {
   double steps_per_contact = 20.0;  // dt <= t_c / steps_per_contact
   std::optional<StillWaterBuoyancy> buoyancy;
 };
-
-// One tangential spring: the partner (particle id, or kWallKey | wall index) and the
-// accumulated tangential displacement xi (m).
-template <int D>
-struct HistoryEntry {
-  std::uint64_t partner;
-  Vec<D> xi;
-};
-inline constexpr std::uint64_t kWallKey = std::uint64_t{1} << 63;
 
 struct PhaseSeconds {
   double neighbours = 0.0;
@@ -105,7 +97,8 @@ class DemSolver {
   const TermTimes& term_evaluations() const { return terms_; }
   // The terms the settings switch on, by their names in term_evaluations().
   std::vector<std::string> enabled_terms() const;
-  const std::vector<std::vector<HistoryEntry<D>>>& history() const { return history_; }
+  // The tangential springs particle i holds (pairs with higher-index partners, then walls).
+  std::vector<HistoryEntry<D>> springs_of(std::size_t i) const;
 
   void write_state(io::StateWriter& file) const;
   void read_state(const io::StateReader& file);
@@ -127,11 +120,14 @@ class DemSolver {
   std::vector<std::size_t> list_start_, list_;             // Verlet half list (CSR): partners j > i
   std::vector<std::size_t> reverse_start_, reverse_slot_;  // slots where a particle is j
   std::vector<Vec<D>> pair_force_;                         // per slot: force on i (j gets minus it)
-  std::vector<Spin<D>> pair_torque_i_, pair_torque_j_;
-  std::vector<std::uint8_t> pair_active_;
+  std::vector<Spin<D>> pair_torque_j_;                     // per slot: torque on j
+  std::vector<std::uint8_t> pair_active_;                  // per slot: in contact this step
+  std::vector<double> pair_root_mass_;                     // per slot: sqrt(reduced mass), kg^0.5
+  std::vector<Vec<D>> own_force_;                          // per particle: sum over its own slots
+  std::vector<Spin<D>> own_torque_;
   std::vector<Vec<D>> list_reference_;  // positions when it was built
   double list_skin_ = 0.0;
-  std::vector<std::vector<HistoryEntry<D>>> history_, next_history_;
+  ContactHistory<D> history_;
   std::vector<Vec<D>> predicted_velocity_;  // scratch of compute_forces
   std::vector<Spin<D>> predicted_spin_;
   double time_ = 0.0;

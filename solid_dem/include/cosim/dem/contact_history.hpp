@@ -1,0 +1,138 @@
+// The tangential springs of the contacts (Eq. 31), kept from step to step. A pair's spring sits
+// in the slot of the pair in the Verlet half list, so a contact reaches its history without a
+// search and the particle that owns the slot (the lower index) is the only one that touches
+// it; a rebuilt list takes the springs over by merging the old and new partner lists. A wall
+// spring has one slot per particle and wall. Outside the solver a spring is named by its
+// partner's id (checkpoints, tests), which does not depend on the list.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "cosim/common/vector_types.hpp"
+
+namespace cosim::dem {
+
+// One tangential spring: the partner (particle id, or kWallKey | wall index) and the
+// accumulated tangential displacement xi (m).
+template <int D>
+struct HistoryEntry {
+  std::uint64_t partner;
+  Vec<D> xi;
+};
+inline constexpr std::uint64_t kWallKey = std::uint64_t{1} << 63;
+
+template <int D>
+struct Spring {
+  Vec<D> xi = Vec<D>::Zero();  // m
+  bool touching = false;       // in contact at the last evaluation: xi holds its history
+};
+
+template <int D>
+class ContactHistory {
+ public:
+  // The half list in CSR form: the partners of i are list[start[i]] .. list[start[i + 1] - 1],
+  // all above i and in increasing order.
+  struct ListView {
+    const std::vector<std::size_t>& start;
+    const std::vector<std::size_t>& list;
+  };
+
+  Spring<D>& pair(std::size_t slot) { return pairs_[slot]; }
+  Spring<D>& wall(std::size_t particle, std::size_t wall) {
+    return walls_[particle * wall_count_ + wall];
+  }
+
+  void set_wall_count(std::size_t particles, std::size_t walls) {
+    wall_count_ = walls;
+    walls_.assign(particles * walls, Spring<D>{});
+  }
+
+  // Moves the springs of `old_list` into the slots of `new_list` (same particles). A pair in
+  // contact is always in the new list (it is closer than the contact distance).
+  void take_over(ListView old_list, ListView new_list) {
+    std::vector<Spring<D>> next(new_list.list.size());
+    const std::size_t n = new_list.start.size() - 1;
+    const bool had_list = old_list.start.size() == n + 1;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!had_list) continue;
+      std::size_t k = new_list.start[i];
+      const std::size_t k_end = new_list.start[i + 1];
+      for (std::size_t o = old_list.start[i]; o < old_list.start[i + 1]; ++o) {
+        if (!pairs_[o].touching) continue;
+        const std::size_t j = old_list.list[o];
+        while (k < k_end && new_list.list[k] < j) ++k;
+        if (k < k_end && new_list.list[k] == j) next[k] = pairs_[o];
+      }
+    }
+    pairs_.swap(next);
+  }
+
+  // The springs particle i holds, partners by id: pairs in partner-index order, then walls.
+  std::vector<HistoryEntry<D>> entries(std::size_t i, ListView list,
+                                       const std::vector<std::uint64_t>& ids) const {
+    std::vector<HistoryEntry<D>> out;
+    if (list.start.size() == ids.size() + 1) {
+      for (std::size_t k = list.start[i]; k < list.start[i + 1]; ++k) {
+        if (pairs_[k].touching) out.push_back({ids[list.list[k]], pairs_[k].xi});
+      }
+    }
+    for (std::size_t w = 0; w < wall_count_; ++w) {
+      const Spring<D>& s = walls_[i * wall_count_ + w];
+      if (s.touching) out.push_back({kWallKey | w, s.xi});
+    }
+    return out;
+  }
+
+  // Puts springs named by partner id into the slots of `list`. Returns false for a partner that
+  // is neither a particle of `ids` in the list of i nor a wall below the wall count (`bad` gets
+  // the particle index and the key).
+  bool restore(const std::vector<std::vector<HistoryEntry<D>>>& per_particle, ListView list,
+               const std::vector<std::uint64_t>& ids, std::size_t& bad_particle,
+               std::uint64_t& bad_key) {
+    std::unordered_map<std::uint64_t, std::size_t> index;
+    for (std::size_t i = 0; i < ids.size(); ++i) index[ids[i]] = i;
+    pairs_.assign(list.list.size(), Spring<D>{});
+    walls_.assign(ids.size() * wall_count_, Spring<D>{});
+    for (std::size_t i = 0; i < per_particle.size(); ++i) {
+      for (const auto& e : per_particle[i]) {
+        Spring<D>* slot = nullptr;
+        if (e.partner & kWallKey) {
+          const std::uint64_t w = e.partner & ~kWallKey;
+          if (w < wall_count_) slot = &wall(i, w);
+        } else if (const auto it = index.find(e.partner); it != index.end()) {
+          for (std::size_t k = list.start[i]; k < list.start[i + 1]; ++k) {
+            if (list.list[k] == it->second) slot = &pairs_[k];
+          }
+        }
+        if (slot == nullptr) {
+          bad_particle = i;
+          bad_key = e.partner;
+          return false;
+        }
+        *slot = {e.xi, true};
+      }
+    }
+    return true;
+  }
+
+  // Sum of 1/2 k_t |xi|^2 over the springs in contact (J).
+  double elastic_energy(double tangential_stiffness) const {
+    double e = 0.0;
+    for (const auto* set : {&pairs_, &walls_}) {
+      for (const auto& s : *set) {
+        if (s.touching) e += 0.5 * tangential_stiffness * s.xi.squaredNorm();
+      }
+    }
+    return e;
+  }
+
+ private:
+  std::vector<Spring<D>> pairs_;  // per list slot
+  std::vector<Spring<D>> walls_;  // per particle and wall
+  std::size_t wall_count_ = 0;
+};
+
+}  // namespace cosim::dem
