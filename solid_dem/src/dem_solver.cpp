@@ -1,6 +1,7 @@
 #include "cosim/dem/dem_solver.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -36,11 +37,10 @@ struct ContactResult {
 };
 
 template <int D>
-ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared& damping,
-                               bool rotation, const Vec<D>& n, double overlap, double root_mass,
-                               const Vec<D>& v_rel, double arm, const Spin<D>& w_rel,
-                               double rolling_radius, Spring<D>* spring, double h,
-                               double verlet_step) {
+[[gnu::always_inline]] inline ContactResult<D> contact_force(
+    const ContactLaw& law, const ContactLaw::Prepared& damping, bool rotation, const Vec<D>& n,
+    double overlap, double root_mass, const Vec<D>& v_rel, double arm, const Spin<D>& w_rel,
+    double rolling_radius, Spring<D>* spring, double h, double verlet_step) {
   const double v_n = v_rel.dot(n);
   double f_n = 0.0;
   if (verlet_step > 0.0) {
@@ -114,6 +114,10 @@ ContactResult<D> contact_force(const ContactLaw& law, const ContactLaw::Prepared
 template <int D>
 DemSolver<D>::DemSolver(DemSettings<D> settings, ParticleStore<D> particles, WallSet<D> walls)
     : settings_(std::move(settings)), p_(std::move(particles)), walls_(std::move(walls)) {
+  if (walls_.planes.size() > 64) {
+    throw DemError("the scene has " + std::to_string(walls_.planes.size()) +
+                   " plane walls; the DEM supports at most 64 (a closed 3D tank has 6)");
+  }
   history_.set_wall_count(p_.size(), walls_.size());
   for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
 }
@@ -176,7 +180,9 @@ void DemSolver<D>::compute_forces(double h) {
   double skin = 0.0;
   if (contacts && settings_.integrator == Integrator::VelocityVerlet && h > 0.0) {
     double v2_max = 0.0;  // squared: no root per particle
-    for (const auto& v : p_.velocity) v2_max = std::max(v2_max, v.squaredNorm());
+    const std::size_t count = p_.size();
+#pragma omp parallel for schedule(static) reduction(max : v2_max)
+    for (std::size_t i = 0; i < count; ++i) v2_max = std::max(v2_max, p_.velocity[i].squaredNorm());
     for (const auto& box : walls_.boxes) v2_max = std::max(v2_max, box.velocity.squaredNorm());
     skin = std::sqrt(v2_max) * h;
   }
@@ -332,14 +338,16 @@ void DemSolver<D>::compute_forces(double h) {
         torque += r.torque;
       };
       WallContact<D> c;
-      for (const auto& plane : walls_.planes) {
-        if (plane.touch(xi_pos, ri, c, skin)) {
+      // Only the planes that were near at the last list build can be within reach.
+      for (std::uint64_t near = near_planes_[i]; near != 0; near &= near - 1) {
+        wall_index = static_cast<std::size_t>(std::countr_zero(near));
+        if (walls_.planes[wall_index].touch(xi_pos, ri, c, skin)) {
           wall(c);
         } else {
           history_.wall(i, wall_index).touching = false;
         }
-        ++wall_index;
       }
+      wall_index = walls_.planes.size();
       for (const auto& box : walls_.boxes) {
         ++moving_wall_calls;
         if (box.touch(xi_pos, ri, t, c, skin)) {
@@ -371,10 +379,13 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
   const double skin = std::max(0.3 * max_radius_, 2.0 * onset_skin);
   bool rebuild = list_start_.size() != n + 1 || skin > list_skin_;
   if (!rebuild) {
-    const double limit = 0.5 * (list_skin_ - onset_skin);
-    for (std::size_t i = 0; i < n && !rebuild; ++i) {
-      rebuild = (p_.position[i] - list_reference_[i]).squaredNorm() > limit * limit;
+    const double limit2 = 0.25 * (list_skin_ - onset_skin) * (list_skin_ - onset_skin);
+    int moved = 0;
+#pragma omp parallel for schedule(static) reduction(| : moved)
+    for (std::size_t i = 0; i < n; ++i) {
+      moved |= (p_.position[i] - list_reference_[i]).squaredNorm() > limit2;
     }
+    rebuild = moved != 0;
   }
   if (!rebuild) return;
   list_skin_ = skin;
@@ -403,6 +414,23 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
     std::copy(partners[i].begin(), partners[i].end(),
               list_.begin() + static_cast<long>(list_start_[i]));
   history_.take_over({old_start, old_list}, {list_start_, list_});
+  // The planes each particle may reach before the next build, as a bitmask. The springs of the
+  // others are released: they cannot be touching.
+  near_planes_.resize(n);
+  const std::size_t planes = walls_.planes.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t near = 0;
+    for (std::size_t w = 0; w < planes; ++w) {
+      WallContact<D> c;
+      if (walls_.planes[w].touch(p_.position[i], p_.radius[i], c, skin)) {
+        near |= std::uint64_t{1} << w;
+      } else {
+        history_.wall(i, w).touching = false;
+      }
+    }
+    near_planes_[i] = near;
+  }
   // Square roots of the reduced masses, for the dashpots: fixed while the list lives.
   pair_root_mass_.resize(list_.size());
 #pragma omp parallel for schedule(static)
@@ -443,7 +471,15 @@ void DemSolver<D>::drift(double h) {
 
 template <int D>
 void DemSolver<D>::check_finite() const {
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  const std::size_t n = p_.size();
+  int finite = 1;
+#pragma omp parallel for schedule(static) reduction(& : finite)
+  for (std::size_t i = 0; i < n; ++i) {
+    finite &= p_.position[i].allFinite() && p_.velocity[i].allFinite() &&
+              p_.angular_velocity[i].allFinite();
+  }
+  if (finite) return;
+  for (std::size_t i = 0; i < n; ++i) {
     const char* quantity = !p_.position[i].allFinite()           ? "position"
                            : !p_.velocity[i].allFinite()         ? "velocity"
                            : !p_.angular_velocity[i].allFinite() ? "angular velocity"

@@ -123,6 +123,7 @@ class DemSolver {
   std::vector<Spin<D>> pair_torque_j_;                     // per slot: torque on j
   std::vector<std::uint8_t> pair_active_;                  // per slot: in contact this step
   std::vector<double> pair_root_mass_;                     // per slot: sqrt(reduced mass), kg^0.5
+  std::vector<std::uint64_t> near_planes_;                 // per particle: bit w = plane w near
   std::vector<Vec<D>> own_force_;                          // per particle: sum over its own slots
   std::vector<Spin<D>> own_torque_;
   std::vector<Vec<D>> list_reference_;  // positions when it was built
