@@ -119,6 +119,12 @@ DemSolver<D>::DemSolver(DemSettings<D> settings, ParticleStore<D> particles, Wal
                    " plane walls; the DEM supports at most 64 (a closed 3D tank has 6)");
   }
   history_.set_wall_count(p_.size(), walls_.size());
+  inverse_mass_.resize(p_.size());
+  inverse_inertia_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    inverse_mass_[i] = 1.0 / p_.mass[i];
+    inverse_inertia_[i] = 1.0 / p_.inertia[i];
+  }
   for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
 }
 
@@ -194,20 +200,21 @@ void DemSolver<D>::compute_forces(double h) {
   // the half-step velocity here; predicting the full step with the previous acceleration makes
   // the dissipative forces second-order accurate (without it e = 0.1 comes out 3 % low).
   const bool predict = settings_.integrator == Integrator::VelocityVerlet && h > 0.0;
-  predicted_velocity_.resize(n);
-  predicted_spin_.resize(n);
+  if (predict) {
+    predicted_velocity_.resize(n);
+    predicted_spin_.resize(n);
+    const double half = 0.5 * h;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    predicted_velocity_[i] = p_.velocity[i];
-    predicted_spin_[i] = p_.angular_velocity[i];
-    if (predict) {
-      predicted_velocity_[i] += (0.5 * h / p_.mass[i]) * (p_.force[i] + p_.external_force[i]);
-      if (settings_.rotation) predicted_spin_[i] += (0.5 * h / p_.inertia[i]) * p_.torque[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      predicted_velocity_[i] =
+          p_.velocity[i] + (half * inverse_mass_[i]) * (p_.force[i] + p_.external_force[i]);
+      predicted_spin_[i] = p_.angular_velocity[i];
+      if (settings_.rotation) predicted_spin_[i] += (half * inverse_inertia_[i]) * p_.torque[i];
     }
   }
   const double verlet_h = predict ? h : 0.0;
-  const auto& vel = predicted_velocity_;
-  const auto& spin = predicted_spin_;
+  const auto& vel = predict ? predicted_velocity_ : p_.velocity;
+  const auto& spin = predict ? predicted_spin_ : p_.angular_velocity;
 
   const Vec<D> g = settings_.gravity;
   const double g_norm = g.norm();
@@ -456,8 +463,8 @@ void DemSolver<D>::kick(double h) {
   const bool rotation = settings_.rotation;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    p_.velocity[i] += (h / p_.mass[i]) * (p_.force[i] + p_.external_force[i]);
-    if (rotation) p_.angular_velocity[i] += (h / p_.inertia[i]) * p_.torque[i];  // Eq. 27
+    p_.velocity[i] += (h * inverse_mass_[i]) * (p_.force[i] + p_.external_force[i]);
+    if (rotation) p_.angular_velocity[i] += (h * inverse_inertia_[i]) * p_.torque[i];  // Eq. 27
   }
   if (rotation) terms_.count("rotation", n);
 }

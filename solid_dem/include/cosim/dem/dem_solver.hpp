@@ -129,7 +129,8 @@ class DemSolver {
   std::vector<Vec<D>> list_reference_;  // positions when it was built
   double list_skin_ = 0.0;
   ContactHistory<D> history_;
-  std::vector<Vec<D>> predicted_velocity_;  // scratch of compute_forces
+  std::vector<double> inverse_mass_, inverse_inertia_;  // 1/kg, 1/(kg m^2): masses are fixed
+  std::vector<Vec<D>> predicted_velocity_;              // scratch of compute_forces
   std::vector<Spin<D>> predicted_spin_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
