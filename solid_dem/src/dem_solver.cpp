@@ -248,7 +248,8 @@ void DemSolver<D>::compute_forces(double h) {
       const double reach = ri + p_.radius[j];
       const double dist2 = d.squaredNorm();
       Spring<D>& slot = history_.pair(k);
-      pair_active_[k] = 0;
+      const std::size_t back = slot_reverse_[k];
+      pair_active_[back] = 0;
       // Coincident centres have no normal direction (refused at setup).
       if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
         slot.touching = false;
@@ -282,12 +283,12 @@ void DemSolver<D>::compute_forces(double h) {
       if (rolling) ++rolling_calls;
       own_force += r.force;
       own_torque += r.torque;
-      pair_force_[k] = r.force;
+      pair_force_[back] = r.force;
       // The partner: the negated force, and the moment of the negated tangential force about
       // its own centre (lever arm_j along +n), with the opposite rolling torque.
-      pair_torque_j_[k] =
+      pair_torque_j_[back] =
           rotation ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling) : Spin<D>::Zero();
-      pair_active_[k] = 1;
+      pair_active_[back] = 1;
     }
     own_force_[i] = own_force;
     own_torque_[i] = own_torque;
@@ -309,10 +310,9 @@ void DemSolver<D>::compute_forces(double h) {
     }
     if (contacts) {
       for (std::size_t r = reverse_start_[i]; r < reverse_start_[i + 1]; ++r) {
-        const std::size_t k = reverse_slot_[r];
-        if (!pair_active_[k]) continue;
-        f -= pair_force_[k];
-        torque += pair_torque_j_[k];
+        if (!pair_active_[r]) continue;
+        f -= pair_force_[r];
+        torque += pair_torque_j_[r];
       }
       f += own_force_[i];
       torque += own_torque_[i];
@@ -452,9 +452,9 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
   reverse_start_.assign(n + 1, 0);
   for (const std::size_t j : list_) ++reverse_start_[j + 1];
   for (std::size_t i = 0; i < n; ++i) reverse_start_[i + 1] += reverse_start_[i];
-  reverse_slot_.resize(list_.size());
+  slot_reverse_.resize(list_.size());
   std::vector<std::size_t> fill(reverse_start_.begin(), reverse_start_.end() - 1);
-  for (std::size_t k = 0; k < list_.size(); ++k) reverse_slot_[fill[list_[k]]++] = k;
+  for (std::size_t k = 0; k < list_.size(); ++k) slot_reverse_[k] = fill[list_[k]]++;
 }
 
 template <int D>

@@ -117,14 +117,17 @@ class DemSolver {
   ParticleStore<D> p_;
   WallSet<D> walls_;
   CellGrid<D> grid_;
-  std::vector<std::size_t> list_start_, list_;             // Verlet half list (CSR): partners j > i
-  std::vector<std::size_t> reverse_start_, reverse_slot_;  // slots where a particle is j
-  std::vector<Vec<D>> pair_force_;                         // per slot: force on i (j gets minus it)
-  std::vector<Spin<D>> pair_torque_j_;                     // per slot: torque on j
-  std::vector<std::uint8_t> pair_active_;                  // per slot: in contact this step
-  std::vector<double> pair_root_mass_;                     // per slot: sqrt(reduced mass), kg^0.5
-  std::vector<std::uint64_t> near_planes_;                 // per particle: bit w = plane w near
-  std::vector<Vec<D>> own_force_;                          // per particle: sum over its own slots
+  std::vector<std::size_t> list_start_, list_;  // Verlet half list (CSR): partners j > i
+  // The pairs in which a particle is the partner j, grouped by j (CSR, in increasing order of
+  // the owner i), and for each list slot its place there: pass 1 writes the partner's side
+  // there, so that pass 2 reads each particle's partner sides in one contiguous run.
+  std::vector<std::size_t> reverse_start_, slot_reverse_;
+  std::vector<Vec<D>> pair_force_;          // per reverse place: force on i (j gets minus it)
+  std::vector<Spin<D>> pair_torque_j_;      // per reverse place: torque on j
+  std::vector<std::uint8_t> pair_active_;   // per reverse place: in contact this step
+  std::vector<double> pair_root_mass_;      // per slot: sqrt(reduced mass), kg^0.5
+  std::vector<std::uint64_t> near_planes_;  // per particle: bit w = plane w near
+  std::vector<Vec<D>> own_force_;           // per particle: sum over its own slots
   std::vector<Spin<D>> own_torque_;
   std::vector<Vec<D>> list_reference_;  // positions when it was built
   double list_skin_ = 0.0;
