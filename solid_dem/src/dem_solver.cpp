@@ -25,9 +25,8 @@ double immersed_volume(double r, double depth) {
 }
 
 // Force and torque on particle `i` of one contact, from the relative velocity of the contact
-// points. Written so that the same contact evaluated from the partner's side gives exactly the
-// negated force (every operation has a mirrored, bit-identical counterpart): momentum is
-// conserved to round-off although each particle computes only its own force.
+// points. A pair is evaluated once, by its owner; the partner gets exactly the negated force,
+// so momentum is conserved to round-off.
 template <int D>
 struct ContactResult {
   Vec<D> force;       // on particle i
@@ -224,9 +223,9 @@ void DemSolver<D>::compute_forces(double h) {
   const double t = time_;
 
   // Pass 1: each pair once, by its lower index, which keeps the tangential spring, sums its
-  // own side and leaves the partner's side in the pair's slot. Pass 2: every particle sums the
-  // slots in which it is the partner, in index order, so the sums do not depend on when the
-  // list was built.
+  // own side and leaves the partner's side at the pair's reverse place. Pass 2: every particle
+  // sums the pairs in which it is the partner, in increasing order of the owner, so the sums
+  // depend neither on the thread count nor on when the list was built.
   const std::size_t pairs = list_.size();
   pair_force_.resize(pairs);
   pair_torque_j_.resize(pairs);

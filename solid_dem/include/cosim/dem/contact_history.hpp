@@ -54,7 +54,7 @@ class ContactHistory {
   void take_over(ListView old_list, ListView new_list) {
     std::vector<Spring<D>> next(new_list.list.size());
     const std::size_t n = new_list.start.size() - 1;
-    const bool had_list = old_list.start.size() == n + 1;
+    const bool had_list = old_list.start.size() == n + 1 && pairs_.size() == old_list.list.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (!had_list) continue;
@@ -102,7 +102,8 @@ class ContactHistory {
         if (e.partner & kWallKey) {
           const std::uint64_t w = e.partner & ~kWallKey;
           if (w < wall_count_) slot = &wall(i, w);
-        } else if (const auto it = index.find(e.partner); it != index.end()) {
+        } else if (const auto it = index.find(e.partner);
+                   it != index.end() && list.start.size() == ids.size() + 1) {
           for (std::size_t k = list.start[i]; k < list.start[i + 1]; ++k) {
             if (list.list[k] == it->second) slot = &pairs_[k];
           }
