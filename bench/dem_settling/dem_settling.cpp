@@ -18,9 +18,12 @@ using namespace cosim::dem;
 
 // The elastic-gas energy check of issue 4 at full size: e = 1, no friction, no gravity, no
 // rotation, the lattice beads flying with their random velocities; prints the largest relative
-// change of total energy over `steps` steps at `steps_per_contact`.
+// change of total energy over `steps` steps at `steps_per_contact`. `trace`: every 1000 steps
+// also the step, kinetic and elastic energy and the total's change (over the initial total)
+// and the number of touching pairs.
 template <int D>
-int run_elastic(int nx, int ny, int nz, int steps, int threads, double steps_per_contact) {
+int run_elastic(int nx, int ny, int nz, int steps, int threads, double steps_per_contact,
+                bool trace) {
   omp_set_num_threads(threads);
   const double d = 2.7e-3, s = 1.5 * d;
   ParticleStore<D> p;
@@ -58,6 +61,11 @@ int run_elastic(int nx, int ny, int nz, int steps, int threads, double steps_per
   for (int k = 0; k < steps; k += 1000) {
     solver.advance(1000 * h, 1000);
     worst = std::max(worst, std::abs(solver.energy().total() - e0) / e0);
+    if (trace) {
+      const auto e = solver.energy();
+      std::printf("%d %.6e %.6e %.6e %zu\n", k + 1000, e.kinetic / e0, e.elastic / e0,
+                  (e.total() - e0) / e0, solver.contact_summary().particle_contacts);
+    }
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -152,6 +160,8 @@ int main(int argc, char** argv) {
   double steps_per_contact = 20;
   app.add_flag("--elastic", elastic, "elastic-gas energy check instead of the settling timing");
   app.add_option("--steps-per-contact", steps_per_contact, "with --elastic");
+  bool trace = false;
+  app.add_flag("--trace", trace, "with --elastic: print the energy every 1000 steps");
   app.add_option("--nx", nx);
   app.add_option("--ny", ny);
   app.add_option("--nz", nz);
@@ -162,8 +172,8 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv, "append a result row to this CSV");
   CLI11_PARSE(app, argc, argv);
   if (elastic) {
-    return dim == 2 ? run_elastic<2>(nx, ny, nz, steps, threads, steps_per_contact)
-                    : run_elastic<3>(nx, ny, nz, steps, threads, steps_per_contact);
+    return dim == 2 ? run_elastic<2>(nx, ny, nz, steps, threads, steps_per_contact, trace)
+                    : run_elastic<3>(nx, ny, nz, steps, threads, steps_per_contact, trace);
   }
   return dim == 2 ? run<2>(nx, ny, nz, settle, steps, threads, csv)
                   : run<3>(nx, ny, nz, settle, steps, threads, csv);
