@@ -29,17 +29,19 @@ double immersed_volume(double r, double depth) {
 // so momentum is conserved to round-off.
 template <int D>
 struct ContactResult {
-  Vec<D> force;       // on particle i
-  Spin<D> torque;     // on particle i
-  Vec<D> tangential;  // the tangential part of `force`, for the partner's torque
-  Spin<D> rolling;    // the rolling-resistance part of `torque`
+  Vec<D> force;         // on particle i
+  Spin<D> torque;       // on particle i
+  Vec<D> tangential;    // the tangential part of `force`, for the partner's torque
+  Spin<D> rolling;      // the rolling-resistance part of `torque`
+  double normal = 0.0;  // N, the normal force (positive: repulsive)
 };
 
 template <int D>
 [[gnu::always_inline]] inline ContactResult<D> contact_force(
     const ContactLaw& law, const ContactLaw::Prepared& damping, bool rotation, const Vec<D>& n,
     double overlap, double root_mass, const Vec<D>& v_rel, double arm, const Spin<D>& w_rel,
-    double rolling_radius, Spring<D>* spring, double h, double verlet_step) {
+    double rolling_radius, Spring<D>* spring, double h, double verlet_step,
+    double previous_normal) {
   const double v_n = v_rel.dot(n);
   double f_n = 0.0;
   if (verlet_step > 0.0) {
@@ -55,25 +57,39 @@ template <int D>
     if (overlap >= std::abs(rate) * half) {  // in contact over the whole interval
       f_n = law.normal_stiffness * overlap + eta * rate;
     } else {
-      double a = -half, b = half;
-      if (rate > 0.0) {
-        a = std::max(a, -overlap / rate);
-      } else if (rate < 0.0) {
-        b = std::min(b, -overlap / rate);
-      } else if (overlap <= 0.0) {
-        b = a;
+      // The rate is velocity Verlet's velocity at the evaluation, v(t - h/2) + h/2 F(t) / m:
+      // implicit in this pair's own force, which starts or stops inside the step. The
+      // predicted velocity holds the pair's previous force instead; swap it for the new one by
+      // a fixed point (it contracts by about (omega h)^2 / 4 per pass). With the predicted rate
+      // left as it is, an elastic gas gains 7e-8 of its energy per step at 20 steps per contact
+      // (docs/validation.md); with it, no drift is measurable.
+      const double reduced_mass = root_mass * root_mass;
+      double implicit_rate = rate;
+      for (int pass = 0; pass < 3; ++pass) {
+        double a = -half, b = half;
+        if (implicit_rate > 0.0) {
+          a = std::max(a, -overlap / implicit_rate);
+        } else if (implicit_rate < 0.0) {
+          b = std::min(b, -overlap / implicit_rate);
+        } else if (overlap <= 0.0) {
+          b = a;
+        }
+        f_n = 0.0;
+        if (b > a) {
+          const double spring =
+              law.normal_stiffness * (overlap * (b - a) + implicit_rate * 0.5 * (b * b - a * a));
+          f_n = (spring + eta * implicit_rate * (b - a)) / verlet_step;
+        }
+        if (pass < 2) implicit_rate = rate + half * (previous_normal - f_n) / reduced_mass;
       }
-      if (b <= a) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
-      const double spring =
-          law.normal_stiffness * (overlap * (b - a) + rate * 0.5 * (b * b - a * a));
-      f_n = (spring + eta * rate * (b - a)) / verlet_step;
+      if (f_n == 0.0) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
     }
   } else {
     if (overlap <= 0.0) return {Vec<D>::Zero(), Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
     // Eq. 30 with the signed normal velocity (the paper's |v_n| would push on approach too).
     f_n = law.normal_stiffness * overlap - damping.normal_factor * root_mass * v_n;
   }
-  ContactResult<D> r{f_n * n, Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero()};
+  ContactResult<D> r{f_n * n, Spin<D>::Zero(), Vec<D>::Zero(), Spin<D>::Zero(), f_n};
   if (spring != nullptr) {
     const Vec<D> v_t = v_rel - v_n * n;
     Vec<D>& xi = spring->xi;
@@ -252,6 +268,7 @@ void DemSolver<D>::compute_forces(double h) {
       // Coincident centres have no normal direction (refused at setup).
       if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
         slot.touching = false;
+        slot.normal_force = 0.0;
         continue;
       }
       const double dist = std::sqrt(dist2);
@@ -274,9 +291,10 @@ void DemSolver<D>::compute_forces(double h) {
       } else {
         slot.touching = false;
       }
-      const auto r =
-          contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k], v_rel, arm_i,
-                           w_rel, ri * p_.radius[j] / reach, spring, h, verlet_h);
+      const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k],
+                                      v_rel, arm_i, w_rel, ri * p_.radius[j] / reach, spring, h,
+                                      verlet_h, slot.normal_force);
+      slot.normal_force = r.normal;
       ++normal_calls;
       if (spring != nullptr) ++friction_calls;
       if (rolling) ++rolling_calls;
@@ -336,7 +354,8 @@ void DemSolver<D>::compute_forces(double h) {
         }
         const auto r =
             contact_force<D>(law, damping, rotation, c.normal, c.overlap, std::sqrt(p_.mass[i]),
-                             v_rel, arm, w_rel, ri, spring, h, verlet_h);
+                             v_rel, arm, w_rel, ri, spring, h, verlet_h, slot.normal_force);
+        slot.normal_force = r.normal;
         ++normal_calls;
         if (spring != nullptr) ++friction_calls;
         if (rolling) ++rolling_calls;
@@ -350,7 +369,7 @@ void DemSolver<D>::compute_forces(double h) {
         if (walls_.planes[wall_index].touch(xi_pos, ri, c, skin)) {
           wall(c);
         } else {
-          history_.wall(i, wall_index).touching = false;
+          history_.wall(i, wall_index) = Spring<D>{};
         }
       }
       wall_index = walls_.planes.size();
@@ -359,7 +378,7 @@ void DemSolver<D>::compute_forces(double h) {
         if (box.touch(xi_pos, ri, t, c, skin)) {
           wall(c);
         } else {
-          history_.wall(i, wall_index).touching = false;
+          history_.wall(i, wall_index) = Spring<D>{};
         }
         ++wall_index;
       }
@@ -432,7 +451,7 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
       if (walls_.planes[w].touch(p_.position[i], p_.radius[i], c, skin)) {
         near |= std::uint64_t{1} << w;
       } else {
-        history_.wall(i, w).touching = false;
+        history_.wall(i, w) = Spring<D>{};
       }
     }
     near_planes_[i] = near;
@@ -649,20 +668,25 @@ void DemSolver<D>::write_state(io::StateWriter& file) const {
   file.put("external_force", flatten<D, D>(p_.external_force), D);
   file.put("radius", p_.radius);
   file.put("density", p_.density);
-  // The contact history, flattened: per particle a count, then partner keys and springs.
-  std::vector<std::uint64_t> counts, partners;
-  std::vector<double> springs;
+  // The contact history, flattened: per particle a count, then per contact the partner key,
+  // the spring (and whether it is live) and the last normal force.
+  std::vector<std::uint64_t> counts, partners, live;
+  std::vector<double> springs, normal_forces;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const auto entries = springs_of(i);
     counts.push_back(entries.size());
     for (const auto& e : entries) {
       partners.push_back(e.partner);
       for (int c = 0; c < D; ++c) springs.push_back(e.xi(c));
+      normal_forces.push_back(e.normal_force);
+      live.push_back(e.spring ? 1 : 0);
     }
   }
   file.put("history/count", counts);
   file.put("history/partner", partners);
   file.put("history/xi", springs);
+  file.put("history/normal_force", normal_forces);
+  file.put("history/spring", live);
 }
 
 template <int D>
@@ -692,7 +716,14 @@ void DemSolver<D>::read_state(const io::StateReader& file) {
   const auto counts = file.u64s("history/count");
   const auto partners = file.u64s("history/partner");
   const auto springs = file.doubles("history/xi");
-  if (counts.size() != p_.size() || springs.size() != partners.size() * D) {
+  // Checkpoints written before the normal forces were kept hold live springs only.
+  const bool has_normal = file.has("history/normal_force");
+  const auto normal_forces =
+      has_normal ? file.doubles("history/normal_force") : std::vector<double>(partners.size());
+  const auto live =
+      has_normal ? file.u64s("history/spring") : std::vector<std::uint64_t>(partners.size(), 1);
+  if (counts.size() != p_.size() || springs.size() != partners.size() * D ||
+      normal_forces.size() != partners.size() || live.size() != partners.size()) {
     throw DemError("checkpoint '" + file.path() + "': the contact history is inconsistent");
   }
   std::vector<std::vector<HistoryEntry<D>>> entries(p_.size());
@@ -701,7 +732,7 @@ void DemSolver<D>::read_state(const io::StateReader& file) {
     for (std::uint64_t c = 0; c < counts[i]; ++c, ++k) {
       if (k >= partners.size())
         throw DemError("checkpoint '" + file.path() + "': history truncated");
-      HistoryEntry<D> e{partners[k], Vec<D>::Zero()};
+      HistoryEntry<D> e{partners[k], Vec<D>::Zero(), normal_forces[k], live[k] != 0};
       for (int a = 0; a < D; ++a) e.xi(a) = springs[k * D + a];
       entries[i].push_back(e);
     }
@@ -715,7 +746,7 @@ void DemSolver<D>::read_state(const io::StateReader& file) {
   if (!history_.restore(entries, {list_start_, list_}, p_.id, bad_particle, bad_key)) {
     std::ostringstream text;
     text << "checkpoint '" << file.path() << "': DEM particle id " << p_.id[bad_particle]
-         << " holds a tangential spring with ";
+         << " remembers a contact with ";
     if (bad_key & kWallKey) {
       text << "wall " << (bad_key & ~kWallKey) << ", but the scene has " << walls_.size()
            << " walls";

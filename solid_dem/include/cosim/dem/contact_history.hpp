@@ -14,12 +14,14 @@
 
 namespace cosim::dem {
 
-// One tangential spring: the partner (particle id, or kWallKey | wall index) and the
-// accumulated tangential displacement xi (m).
+// What a contact remembers, named by its partner (particle id, or kWallKey | wall index): the
+// tangential spring, if it has one, and the normal force of the last evaluation.
 template <int D>
 struct HistoryEntry {
   std::uint64_t partner;
-  Vec<D> xi;
+  Vec<D> xi;                  // m, accumulated tangential displacement
+  double normal_force = 0.0;  // N
+  bool spring = true;         // xi is a live tangential spring
 };
 inline constexpr std::uint64_t kWallKey = std::uint64_t{1} << 63;
 
@@ -27,6 +29,10 @@ template <int D>
 struct Spring {
   Vec<D> xi = Vec<D>::Zero();  // m
   bool touching = false;       // in contact at the last evaluation: xi holds its history
+  // The normal force of the last evaluation (N; 0 when apart): velocity Verlet's velocity at
+  // the evaluation needs the pair's own previous force taken out of the predicted velocity.
+  double normal_force = 0.0;
+  bool remembers() const { return touching || normal_force != 0.0; }
 };
 
 template <int D>
@@ -61,7 +67,7 @@ class ContactHistory {
       std::size_t k = new_list.start[i];
       const std::size_t k_end = new_list.start[i + 1];
       for (std::size_t o = old_list.start[i]; o < old_list.start[i + 1]; ++o) {
-        if (!pairs_[o].touching) continue;
+        if (!pairs_[o].remembers()) continue;
         const std::size_t j = old_list.list[o];
         while (k < k_end && new_list.list[k] < j) ++k;
         if (k < k_end && new_list.list[k] == j) next[k] = pairs_[o];
@@ -70,18 +76,20 @@ class ContactHistory {
     pairs_.swap(next);
   }
 
-  // The springs particle i holds, partners by id: pairs in partner-index order, then walls.
+  // What the contacts of particle i remember, partners by id: pairs in partner-index order,
+  // then walls.
   std::vector<HistoryEntry<D>> entries(std::size_t i, ListView list,
                                        const std::vector<std::uint64_t>& ids) const {
     std::vector<HistoryEntry<D>> out;
     if (list.start.size() == ids.size() + 1) {
       for (std::size_t k = list.start[i]; k < list.start[i + 1]; ++k) {
-        if (pairs_[k].touching) out.push_back({ids[list.list[k]], pairs_[k].xi});
+        const Spring<D>& s = pairs_[k];
+        if (s.remembers()) out.push_back({ids[list.list[k]], s.xi, s.normal_force, s.touching});
       }
     }
     for (std::size_t w = 0; w < wall_count_; ++w) {
       const Spring<D>& s = walls_[i * wall_count_ + w];
-      if (s.touching) out.push_back({kWallKey | w, s.xi});
+      if (s.remembers()) out.push_back({kWallKey | w, s.xi, s.normal_force, s.touching});
     }
     return out;
   }
@@ -113,7 +121,7 @@ class ContactHistory {
           bad_key = e.partner;
           return false;
         }
-        *slot = {e.xi, true};
+        *slot = {e.xi, e.spring, e.normal_force};
       }
     }
     return true;
