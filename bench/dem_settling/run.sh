@@ -15,7 +15,7 @@ for threads in 1 2; do
   "$bin" --dim 2 --nx 250 --ny 200 --threads $threads --csv "$csv"         # 50k
 done
 # Issue 4's energy check at full size: 10k elastic frictionless beads, 1e5 steps.
-"$bin" --elastic --dim 3 --nx 22 --ny 22 --nz 21 --steps 100000 --threads 2 --steps-per-contact 40
+"$bin" --elastic --dim 3 --nx 22 --ny 22 --nz 21 --steps 100000 --threads 2  # default 20 per contact
 if command -v liggghts >/dev/null; then
   (cd "$root/bench/dem_settling" && ./run_dem_bench.sh)
 else

@@ -1,7 +1,7 @@
 // An elastic (e = 1), frictionless gas in a closed box without gravity
 // (configs/validation/dem_elastic_gas.yaml, 1000 beads): total energy (kinetic + spring) drifts
-// by less than 0.1 % over 2e4 steps at 40 steps per contact. The 10k-bead, 1e5-step version is
-// bench/dem_energy.
+// by less than 0.1 % over 2e4 steps at the default 20 steps per contact. The 10k-bead,
+// 1e5-step version is `dem_settling --elastic` (bench/dem_settling/run.sh).
 #include <gtest/gtest.h>
 
 #include <cstdio>
