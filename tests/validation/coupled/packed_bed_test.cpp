@@ -15,9 +15,13 @@
 
 namespace {
 
-// Not met yet (docs/validation.md): the pressure drop is about 1.5 times Ergun's, because the
-// liquid streams through the moving bed faster than the volume it displaces; the test runs
-// with --gtest_also_run_disabled_tests and prints its figures.
+// Not met yet (docs/validation.md). Ergun's equation holds for a uniform bed, so the test asserts
+// the pressure gradient between a quarter and three quarters of the bed's length, away from the
+// smoothed porosity of its ends (the drop across the whole bed is printed too: 12 rows with a
+// kernel of 2-3 rows lose about a fifth of it to the ends). Measured: +35 % in the interior,
+// although the drag there divided by eps is Ergun's to 1 % and the fluid's density is right:
+// the pressure the fluid builds does not balance the reaction it receives. Run with
+// --gtest_also_run_disabled_tests; it prints its figures.
 TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const auto scene = cosim::validation::load_config(
       "coupled_packed_bed.yaml", cosim::scene::scene_schema(cosim::isph::fluid_section_schema(),
@@ -43,6 +47,9 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const double mu = rho * fluid.settings().viscosity, g = 9.81, d = 2.0 * beads.radius[0];
   const double dt = 1e-3, t_end = 0.2;
   double sum_excess = 0.0, sum_porosity = 0.0, sum_fluid_speed = 0.0, sum_drag = 0.0;
+  double sum_gradient = 0.0, sum_interior_porosity = 0.0, sum_interior_speed = 0.0,
+         sum_interior_drag = 0.0;
+  std::size_t interior_beads = 0;
   int samples = 0;
   while (fluid.time() < t_end - 1e-12) {
     fluid.set_solids(bed);
@@ -54,18 +61,27 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
     // Mean pressure and height of the fluid in a band below and one above the bed, two to four
     // spacings away from it (outside its smoothed edge).
     const auto& p = fluid.particles();
-    double p_sum[2] = {0, 0}, y_sum[2] = {0, 0};
-    int n[2] = {0, 0};
+    // Bands 2 and 3: inside the bed, a quarter of its length from either end (away from the
+    // smoothed porosity of its edges), for the pressure gradient of the uniform bed.
+    const double lo = bed_lo - shift, hi = bed_hi - shift, quarter = 0.25 * (hi - lo);
+    double p_sum[4] = {0, 0, 0, 0}, y_sum[4] = {0, 0, 0, 0};
+    int n[4] = {0, 0, 0, 0};
     for (std::size_t i = 0; i < p.fluid_count; ++i) {
       const double y = p.position[i](1);
-      const int band = y < bed_lo - shift - 2 * dx && y > bed_lo - shift - 4 * dx   ? 0
-                       : y > bed_hi - shift + 2 * dx && y < bed_hi - shift + 4 * dx ? 1
-                                                                                    : -1;
+      const int band = y < lo - 2 * dx && y > lo - 4 * dx               ? 0
+                       : y > hi + 2 * dx && y < hi + 4 * dx             ? 1
+                       : y > lo + quarter - dx && y < lo + quarter + dx ? 2
+                       : y > hi - quarter - dx && y < hi - quarter + dx ? 3
+                                                                        : -1;
       if (band < 0) continue;
       p_sum[band] += p.pressure[i];
       y_sum[band] += y;
       ++n[band];
     }
+    ASSERT_GT(n[2], 0);
+    ASSERT_GT(n[3], 0);
+    const double y2 = y_sum[2] / n[2], y3 = y_sum[3] / n[3];
+    sum_gradient += (p_sum[2] / n[2] - p_sum[3] / n[3]) / (y3 - y2) - rho * g;
     ASSERT_GT(n[0], 0);
     ASSERT_GT(n[1], 0);
     const double dp = p_sum[0] / n[0] - p_sum[1] / n[1];
@@ -73,6 +89,13 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
     ++samples;
     const auto& exchange = fluid.exchange();
     for (std::size_t k = 0; k < bed.size(); ++k) {
+      const double y = bed.position[k](1);
+      if (y > lo + quarter && y < hi - quarter) {
+        sum_interior_porosity += exchange.porosity[k];
+        sum_interior_speed += exchange.fluid_velocity[k](1);
+        sum_interior_drag += exchange.drag[k](1);
+        ++interior_beads;
+      }
       sum_porosity += exchange.porosity[k];
       sum_fluid_speed += exchange.fluid_velocity[k](1);
       sum_drag += exchange.drag[k](1);
@@ -91,7 +114,15 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
       "%.1f Pa\n",
       measured, ergun, 100.0 * (measured - ergun) / ergun, eps, sum_porosity / beads_n,
       sum_fluid_speed / beads_n, (1 - eps) * speed / eps, sum_drag / samples / (eps * d * width));
-  EXPECT_NEAR(measured, ergun, 0.05 * ergun);
+  const double gradient = sum_gradient / samples, ergun_gradient = ergun / length;
+  std::printf(
+      "packed bed interior: pressure gradient %.0f Pa/m, Ergun %.0f Pa/m (%+.1f %%); at the "
+      "interior beads: eps %.3f, fluid velocity %.4f m/s, drag per bed volume %.0f Pa/m\n",
+      gradient, ergun_gradient, 100.0 * (gradient - ergun_gradient) / ergun_gradient,
+      sum_interior_porosity / static_cast<double>(interior_beads),
+      sum_interior_speed / static_cast<double>(interior_beads),
+      sum_interior_drag / static_cast<double>(interior_beads) / (d * d));
+  EXPECT_NEAR(gradient, ergun_gradient, 0.05 * ergun_gradient);
 }
 
 }  // namespace
