@@ -212,21 +212,10 @@ void DemSolver<D>::compute_forces(double h) {
   t0 = Clock::now();
 
   // Dashpots and springs act on the velocity at the end of the step. Velocity Verlet only has
-  // the half-step velocity here; predicting the full step with the previous acceleration makes
-  // the dissipative forces second-order accurate (without it e = 0.1 comes out 3 % low).
+  // the half-step velocity here; the end-of-step velocity predicted with the previous
+  // acceleration (by kick_drift_predict) makes the dissipative forces second-order accurate
+  // (without it e = 0.1 comes out 3 % low).
   const bool predict = settings_.integrator == Integrator::VelocityVerlet && h > 0.0;
-  if (predict) {
-    predicted_velocity_.resize(n);
-    predicted_spin_.resize(n);
-    const double half = 0.5 * h;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      predicted_velocity_[i] =
-          p_.velocity[i] + (half * inverse_mass_[i]) * (p_.force[i] + p_.external_force[i]);
-      predicted_spin_[i] = p_.angular_velocity[i];
-      if (settings_.rotation) predicted_spin_[i] += (half * inverse_inertia_[i]) * p_.torque[i];
-    }
-  }
   const double verlet_h = predict ? h : 0.0;
   const auto& vel = predict ? predicted_velocity_ : p_.velocity;
   const auto& spin = predict ? predicted_spin_ : p_.angular_velocity;
@@ -488,6 +477,30 @@ void DemSolver<D>::kick(double h) {
 }
 
 template <int D>
+void DemSolver<D>::kick_drift_predict(double h) {
+  const std::size_t n = p_.size();
+  const bool rotation = settings_.rotation;
+  const double half = 0.5 * h;
+  predicted_velocity_.resize(n);
+  predicted_spin_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec<D> dv = (half * inverse_mass_[i]) * (p_.force[i] + p_.external_force[i]);
+    p_.velocity[i] += dv;
+    predicted_velocity_[i] = p_.velocity[i] + dv;
+    p_.position[i] += h * p_.velocity[i];
+    if (rotation) {
+      const Spin<D> dw = (half * inverse_inertia_[i]) * p_.torque[i];  // Eq. 27
+      p_.angular_velocity[i] += dw;
+      predicted_spin_[i] = p_.angular_velocity[i] + dw;
+    } else {
+      predicted_spin_[i] = p_.angular_velocity[i];
+    }
+  }
+  if (rotation) terms_.count("rotation", n);
+}
+
+template <int D>
 void DemSolver<D>::drift(double h) {
   const std::size_t n = p_.size();
 #pragma omp parallel for schedule(static)
@@ -543,8 +556,7 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
     if (settings_.integrator == Integrator::VelocityVerlet) {
       if (!forces_valid_) compute_forces(0.0);
       auto t0 = Clock::now();
-      kick(0.5 * h);
-      drift(h);
+      kick_drift_predict(h);
       time_ += h;
       seconds_.integration += since(t0);
       compute_forces(h);

@@ -107,6 +107,9 @@ class DemSolver {
   void compute_forces(double h);
   void update_neighbour_list(double onset_skin);
   void kick(double h);
+  // Velocity Verlet's first half in one pass: kick by h/2, drift by h, and predict the
+  // end-of-step velocities for the dissipative forces.
+  void kick_drift_predict(double h);
   void drift(double h);
   void check_finite() const;
   // Calls pair(i, j, overlap) for touching pairs (i < j) and wall(i, overlap) for wall contacts.
