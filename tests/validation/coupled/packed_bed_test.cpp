@@ -15,13 +15,31 @@
 
 namespace {
 
+// The vertical moment sum_j V_j (dW/dr) y_ij^2 / r_ij of the kernel gradient at fluid particle i
+// over all particles with a density: 1 where the particles sample the kernel well, so that the
+// SPH gradient of a linear field is exact; below 1 where they are too few.
+template <int D>
+double gradient_moment_y(const cosim::isph::IsphSolver<D>& fluid, std::size_t i) {
+  const auto& p = fluid.particles();
+  const double support = fluid.kernel().support();
+  double moment = 0.0;
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    const cosim::Vec<D> r = p.position[i] - p.position[j];
+    const double dist = r.norm();
+    if (dist >= support || dist == 0.0 || !(p.density[j] > 0.0)) continue;
+    moment -= p.mass[j] / p.density[j] * fluid.kernel().dw_dr(dist) * r(1) * r(1) / dist;
+  }
+  return moment;
+}
+
 // Not met yet (docs/validation.md). Ergun's equation holds for a uniform bed, so the test asserts
 // the pressure gradient between a quarter and three quarters of the bed's length, away from the
 // smoothed porosity of its ends (the drop across the whole bed is printed too: 12 rows with a
 // kernel of 2-3 rows lose about a fifth of it to the ends). Measured: +35 % in the interior,
-// although the drag there divided by eps is Ergun's to 1 % and the fluid's density is right:
-// the pressure the fluid builds does not balance the reaction it receives. Run with
-// --gtest_also_run_disabled_tests; it prints its figures.
+// although the drag there divided by eps is Ergun's to 1 %: the fluid in the bed, thinned to
+// about 9 neighbours, reads gradients short (the moment printed: 0.83) and over-reads its mass
+// (its kernel density against its mass per area), so it builds a steeper pressure gradient to
+// balance the reaction it receives. Run with --gtest_also_run_disabled_tests; it prints these.
 TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const auto scene = cosim::validation::load_config(
       "coupled_packed_bed.yaml", cosim::scene::scene_schema(cosim::isph::fluid_section_schema(),
@@ -46,10 +64,14 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const double dx = fluid.settings().spacing, rho = fluid.settings().density;
   const double mu = rho * fluid.settings().viscosity, g = 9.81, d = 2.0 * beads.radius[0];
   const double dt = 1e-3, t_end = 0.2;
+  const double eps = 1.0 - std::numbers::pi / 6.0;  // touching spheres on a square lattice, slab d
+  const double width = 0.0324;                      // m, the tank's
   double sum_excess = 0.0, sum_porosity = 0.0, sum_fluid_speed = 0.0, sum_drag = 0.0;
   double sum_gradient = 0.0, sum_interior_porosity = 0.0, sum_interior_speed = 0.0,
          sum_interior_drag = 0.0;
   std::size_t interior_beads = 0;
+  double sum_moment = 0.0, sum_mass_ratio = 0.0;
+  std::size_t moment_samples = 0;
   int samples = 0;
   while (fluid.time() < t_end - 1e-12) {
     fluid.set_solids(bed);
@@ -78,6 +100,16 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
       y_sum[band] += y;
       ++n[band];
     }
+    // The fluid inside: the gradient operator's moment and the mass per area against eps rho.
+    double mass_inside = 0.0;
+    for (std::size_t i = 0; i < p.fluid_count; ++i) {
+      const double y = p.position[i](1);
+      if (y <= lo + quarter || y >= hi - quarter) continue;
+      mass_inside += p.mass[i];
+      sum_moment += gradient_moment_y(fluid, i);
+      ++moment_samples;
+    }
+    sum_mass_ratio += mass_inside / (width * 2.0 * quarter) / (eps * rho);
     ASSERT_GT(n[2], 0);
     ASSERT_GT(n[3], 0);
     const double y2 = y_sum[2] / n[2], y3 = y_sum[3] / n[3];
@@ -101,13 +133,12 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
       sum_drag += exchange.drag[k](1);
     }
   }
-  const double eps = 1.0 - std::numbers::pi / 6.0;  // touching spheres on a square lattice, slab d
   const double length = bed_hi - bed_lo;
   const double ergun = (150.0 * mu * (1 - eps) * (1 - eps) * speed / (eps * eps * eps * d * d) +
                         1.75 * (1 - eps) * rho * speed * speed / (eps * eps * eps * d)) *
                        length;
   const double measured = sum_excess / samples;
-  const double width = 0.0324, beads_n = static_cast<double>(bed.size() * samples);
+  const double beads_n = static_cast<double>(bed.size() * samples);
   std::printf(
       "packed bed: pressure drop %.1f Pa, Ergun %.1f Pa (%+.1f %%), eps = %.3f; at the "
       "beads: eps %.3f, fluid velocity %.4f m/s (continuity: %.4f), drag / (eps d W) "
@@ -117,11 +148,13 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const double gradient = sum_gradient / samples, ergun_gradient = ergun / length;
   std::printf(
       "packed bed interior: pressure gradient %.0f Pa/m, Ergun %.0f Pa/m (%+.1f %%); at the "
-      "interior beads: eps %.3f, fluid velocity %.4f m/s, drag per bed volume %.0f Pa/m\n",
+      "interior beads: eps %.3f, fluid velocity %.4f m/s, drag per bed volume %.0f Pa/m; the "
+      "fluid there: gradient moment %.3f, mass per area / (eps rho) %.3f\n",
       gradient, ergun_gradient, 100.0 * (gradient - ergun_gradient) / ergun_gradient,
       sum_interior_porosity / static_cast<double>(interior_beads),
       sum_interior_speed / static_cast<double>(interior_beads),
-      sum_interior_drag / static_cast<double>(interior_beads) / (d * d));
+      sum_interior_drag / static_cast<double>(interior_beads) / (d * d * d),
+      sum_moment / static_cast<double>(moment_samples), sum_mass_ratio / samples);
   EXPECT_NEAR(gradient, ergun_gradient, 0.05 * ergun_gradient);
 }
 
