@@ -37,9 +37,10 @@ double gradient_moment_y(const cosim::isph::IsphSolver<D>& fluid, std::size_t i)
 // smoothed porosity of its ends (the drop across the whole bed is printed too: 12 rows with a
 // kernel of 2-3 rows lose about a fifth of it to the ends). Measured: +35 % in the interior,
 // although the drag there divided by eps is Ergun's to 1 %: the fluid in the bed, thinned to
-// about 9 neighbours, reads gradients short (the moment printed: 0.83) and over-reads its mass
-// (its kernel density against its mass per area), so it builds a steeper pressure gradient to
-// balance the reaction it receives. Run with --gtest_also_run_disabled_tests; it prints these.
+// about 8 neighbours (about 20 in clear water), reads gradients short (the moment printed: 0.83)
+// and over-reads its mass (its kernel density against its mass per area), so it builds a steeper
+// pressure gradient to balance the reaction it receives. Run with --gtest_also_run_disabled_tests;
+// it prints these.
 TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
   const auto scene = cosim::validation::load_config(
       "coupled_packed_bed.yaml", cosim::scene::scene_schema(cosim::isph::fluid_section_schema(),
