@@ -40,7 +40,7 @@ template <int D>
 [[gnu::always_inline]] inline ContactResult<D> contact_force(
     const ContactLaw& law, const ContactLaw::Prepared& damping, bool rotation, const Vec<D>& n,
     double overlap, double root_mass, const Vec<D>& v_rel, double arm, const Spin<D>& w_rel,
-    double rolling_radius, Spring<D>* spring, double h, double verlet_step,
+    double rolling_radius, ContactMemory<D>* spring, double h, double verlet_step,
     double previous_normal) {
   const double v_n = v_rel.dot(n);
   double f_n = 0.0;
@@ -251,7 +251,7 @@ void DemSolver<D>::compute_forces(double h) {
       const Vec<D> d = xi_pos - p_.position[j];
       const double reach = ri + p_.radius[j];
       const double dist2 = d.squaredNorm();
-      Spring<D>& slot = history_.pair(k);
+      ContactMemory<D>& slot = history_.pair(k);
       const std::size_t back = slot_reverse_[k];
       pair_active_[back] = 0;
       // Coincident centres have no normal direction (refused at setup).
@@ -273,7 +273,7 @@ void DemSolver<D>::compute_forces(double h) {
         v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
         w_rel = spin[i] - spin[j];
       }
-      Spring<D>* spring = nullptr;
+      ContactMemory<D>* spring = nullptr;
       if (overlap > 0.0 && law.friction > 0.0) {
         if (!slot.touching) slot = {Vec<D>::Zero(), true};
         spring = &slot;
@@ -333,8 +333,8 @@ void DemSolver<D>::compute_forces(double h) {
           v_rel -= spin_cross<D>(arm * spin[i], c.normal);
           w_rel = spin[i];
         }
-        Spring<D>& slot = history_.wall(i, wall_index);
-        Spring<D>* spring = nullptr;
+        ContactMemory<D>& slot = history_.wall(i, wall_index);
+        ContactMemory<D>* spring = nullptr;
         if (c.overlap > 0.0 && law.friction > 0.0) {
           if (!slot.touching) slot = {Vec<D>::Zero(), true};
           spring = &slot;
@@ -358,7 +358,7 @@ void DemSolver<D>::compute_forces(double h) {
         if (walls_.planes[wall_index].touch(xi_pos, ri, c, skin)) {
           wall(c);
         } else {
-          history_.wall(i, wall_index) = Spring<D>{};
+          history_.wall(i, wall_index) = ContactMemory<D>{};
         }
       }
       wall_index = walls_.planes.size();
@@ -367,7 +367,7 @@ void DemSolver<D>::compute_forces(double h) {
         if (box.touch(xi_pos, ri, t, c, skin)) {
           wall(c);
         } else {
-          history_.wall(i, wall_index) = Spring<D>{};
+          history_.wall(i, wall_index) = ContactMemory<D>{};
         }
         ++wall_index;
       }
@@ -440,7 +440,7 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
       if (walls_.planes[w].touch(p_.position[i], p_.radius[i], c, skin)) {
         near |= std::uint64_t{1} << w;
       } else {
-        history_.wall(i, w) = Spring<D>{};
+        history_.wall(i, w) = ContactMemory<D>{};
       }
     }
     near_planes_[i] = near;

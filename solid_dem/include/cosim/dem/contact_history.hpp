@@ -1,9 +1,9 @@
-// The tangential springs of the contacts (Eq. 31), kept from step to step. A pair's spring sits
-// in the slot of the pair in the Verlet half list, so a contact reaches its history without a
-// search and the particle that owns the slot (the lower index) is the only one that touches
-// it; a rebuilt list takes the springs over by merging the old and new partner lists. A wall
-// spring has one slot per particle and wall. Outside the solver a spring is named by its
-// partner's id (checkpoints, tests), which does not depend on the list.
+// What the contacts remember from step to step: the tangential spring (Eq. 31) and the last
+// normal force. A pair's memory sits in the slot of the pair in the Verlet half list, so a
+// contact reaches it without a search and the particle that owns the slot (the lower index) is
+// the only one that touches it; a rebuilt list takes the memories over by merging the old and
+// new partner lists. A wall contact has one slot per particle and wall. Outside the solver a
+// contact is named by its partner's id (checkpoints, tests), which does not depend on the list.
 #pragma once
 
 #include <cstdint>
@@ -25,8 +25,9 @@ struct HistoryEntry {
 };
 inline constexpr std::uint64_t kWallKey = std::uint64_t{1} << 63;
 
+// One contact's slot.
 template <int D>
-struct Spring {
+struct ContactMemory {
   Vec<D> xi = Vec<D>::Zero();  // m
   bool touching = false;       // in contact at the last evaluation: xi holds its history
   // The normal force of the last evaluation (N; 0 when apart): velocity Verlet's velocity at
@@ -45,20 +46,20 @@ class ContactHistory {
     const std::vector<std::size_t>& list;
   };
 
-  Spring<D>& pair(std::size_t slot) { return pairs_[slot]; }
-  Spring<D>& wall(std::size_t particle, std::size_t wall) {
+  ContactMemory<D>& pair(std::size_t slot) { return pairs_[slot]; }
+  ContactMemory<D>& wall(std::size_t particle, std::size_t wall) {
     return walls_[particle * wall_count_ + wall];
   }
 
   void set_wall_count(std::size_t particles, std::size_t walls) {
     wall_count_ = walls;
-    walls_.assign(particles * walls, Spring<D>{});
+    walls_.assign(particles * walls, ContactMemory<D>{});
   }
 
   // Moves the springs of `old_list` into the slots of `new_list` (same particles). A pair in
   // contact is always in the new list (it is closer than the contact distance).
   void take_over(ListView old_list, ListView new_list) {
-    std::vector<Spring<D>> next(new_list.list.size());
+    std::vector<ContactMemory<D>> next(new_list.list.size());
     const std::size_t n = new_list.start.size() - 1;
     const bool had_list = old_list.start.size() == n + 1 && pairs_.size() == old_list.list.size();
 #pragma omp parallel for schedule(static)
@@ -83,12 +84,12 @@ class ContactHistory {
     std::vector<HistoryEntry<D>> out;
     if (list.start.size() == ids.size() + 1) {
       for (std::size_t k = list.start[i]; k < list.start[i + 1]; ++k) {
-        const Spring<D>& s = pairs_[k];
+        const ContactMemory<D>& s = pairs_[k];
         if (s.remembers()) out.push_back({ids[list.list[k]], s.xi, s.normal_force, s.touching});
       }
     }
     for (std::size_t w = 0; w < wall_count_; ++w) {
-      const Spring<D>& s = walls_[i * wall_count_ + w];
+      const ContactMemory<D>& s = walls_[i * wall_count_ + w];
       if (s.remembers()) out.push_back({kWallKey | w, s.xi, s.normal_force, s.touching});
     }
     return out;
@@ -102,11 +103,11 @@ class ContactHistory {
                std::uint64_t& bad_key) {
     std::unordered_map<std::uint64_t, std::size_t> index;
     for (std::size_t i = 0; i < ids.size(); ++i) index[ids[i]] = i;
-    pairs_.assign(list.list.size(), Spring<D>{});
-    walls_.assign(ids.size() * wall_count_, Spring<D>{});
+    pairs_.assign(list.list.size(), ContactMemory<D>{});
+    walls_.assign(ids.size() * wall_count_, ContactMemory<D>{});
     for (std::size_t i = 0; i < per_particle.size(); ++i) {
       for (const auto& e : per_particle[i]) {
-        Spring<D>* slot = nullptr;
+        ContactMemory<D>* slot = nullptr;
         if (e.partner & kWallKey) {
           const std::uint64_t w = e.partner & ~kWallKey;
           if (w < wall_count_) slot = &wall(i, w);
@@ -139,8 +140,8 @@ class ContactHistory {
   }
 
  private:
-  std::vector<Spring<D>> pairs_;  // per list slot
-  std::vector<Spring<D>> walls_;  // per particle and wall
+  std::vector<ContactMemory<D>> pairs_;  // per list slot
+  std::vector<ContactMemory<D>> walls_;  // per particle and wall
   std::size_t wall_count_ = 0;
 };
 
