@@ -56,15 +56,17 @@ class ContactHistory {
     walls_.assign(particles * walls, ContactMemory<D>{});
   }
 
-  // Moves the springs of `old_list` into the slots of `new_list` (same particles). A pair in
+  // Moves the memories of `old_list` into the slots of `new_list` (same particles). A pair in
   // contact is always in the new list (it is closer than the contact distance).
   void take_over(ListView old_list, ListView new_list) {
     std::vector<ContactMemory<D>> next(new_list.list.size());
     const std::size_t n = new_list.start.size() - 1;
-    const bool had_list = old_list.start.size() == n + 1 && pairs_.size() == old_list.list.size();
+    if (old_list.start.size() != n + 1 || pairs_.size() != old_list.list.size()) {
+      pairs_.swap(next);  // no earlier list (first build, restore): nothing to take over
+      return;
+    }
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (!had_list) continue;
       std::size_t k = new_list.start[i];
       const std::size_t k_end = new_list.start[i + 1];
       for (std::size_t o = old_list.start[i]; o < old_list.start[i + 1]; ++o) {
@@ -95,7 +97,7 @@ class ContactHistory {
     return out;
   }
 
-  // Puts springs named by partner id into the slots of `list`. Returns false for a partner that
+  // Puts memories named by partner id into the slots of `list`. Returns false for a partner that
   // is neither a particle of `ids` in the list of i nor a wall below the wall count (`bad` gets
   // the particle index and the key).
   bool restore(const std::vector<std::vector<HistoryEntry<D>>>& per_particle, ListView list,

@@ -97,7 +97,8 @@ class DemSolver {
   const TermTimes& term_evaluations() const { return terms_; }
   // The terms the settings switch on, by their names in term_evaluations().
   std::vector<std::string> enabled_terms() const;
-  // The tangential springs particle i holds (pairs with higher-index partners, then walls).
+  // What the contacts particle i holds remember (pairs with higher-index partners, then walls):
+  // tangential springs and last normal forces.
   std::vector<HistoryEntry<D>> springs_of(std::size_t i) const;
 
   void write_state(io::StateWriter& file) const;
