@@ -107,6 +107,16 @@ Key geometry_section() {
                      .meaning("A solid box wall that translates at a prescribed velocity: the gate "
                               "holding the column of a dam break.")
                      .checked(box_check),
+                 Key::section_list(
+                     "boxes",
+                     {
+                         Key::vector("min").unit("m").required().meaning("lower corner"),
+                         Key::vector("max").unit("m").required().meaning("upper corner"),
+                     })
+                     .fallback("[]")
+                     .meaning("fixed solid boxes inside the tank, walls for both solvers: the "
+                              "plates of a hopper, a pedestal")
+                     .checked(box_check),
              })
       .meaning("Walls shared by both solvers.");
 }

@@ -32,7 +32,7 @@ KernelType kernel_from_name(const std::string& name) {
 
 template <int D>
 IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
-                          std::vector<MovingWall<D>> walls)
+                          std::vector<BoxWall<D>> walls)
     : s_(std::move(settings)),
       p_(std::move(particles)),
       walls_(std::move(walls)),
@@ -95,7 +95,7 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
           std::string("buoyancy on the solids: ") +
           (*in.buoyancy == BuoyancyModel::Archimedes ? "archimedes (Eq. 26)" : "-V_s grad p"));
   }
-  if (!walls_.empty()) terms.push_back("moving walls");
+  if (walls_move()) terms.push_back("moving walls");
   if (s_.shifting > 0)
     terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
   return terms;
@@ -115,6 +115,11 @@ double IsphSolver<D>::zone_d50(const Vec<D>& x) const {
     if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.d50;
   }
   return 0.0;
+}
+
+template <int D>
+bool IsphSolver<D>::walls_move() const {
+  return std::any_of(walls_.begin(), walls_.end(), [](const BoxWall<D>& w) { return w.moving(); });
 }
 
 template <int D>
@@ -673,7 +678,7 @@ void IsphSolver<D>::correct(double dt) {
     p_.position[i] += dt * p_.velocity[i] / p_.porosity[i];  // interstitial velocity
     if (s_.shifting > 0.0) p_.position[i] += shift_[i];
   }
-  if (!walls_.empty()) {
+  if (walls_move()) {
     terms_.time("moving_walls", [&] {
       for (std::size_t b = p_.fluid_count; b < p_.size(); ++b) {
         const Vec<D> v = wall_velocity(p_.moving_wall[b]);

@@ -185,25 +185,36 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     return 1.0;
   };
 
-  // Gate box, widened to `layers` particles if it is thinner.
-  std::optional<std::pair<Vec<D>, Vec<D>>> gate;
-  bool widened = false;
-  std::vector<MovingWall<D>> walls;
-  if (const YAML::Node g = scene.root()["geometry"]["gate"]) {
-    Vec<D> glo = scene::as_vec<D>(g["min"]), ghi = scene::as_vec<D>(g["max"]);
+  // The solid boxes inside the tank: the gate first (wall 0), then the fixed `boxes`; for the
+  // boundary particles each is widened to `layers` particles where it is thinner.
+  struct SolidBox {
+    std::string name;
+    Vec<D> lo, hi;  // widened
+    bool widened = false;
+  };
+  std::vector<SolidBox> boxes;
+  std::vector<BoxWall<D>> walls;
+  auto add_box = [&](const YAML::Node& node, const std::string& name, const Vec<D>& velocity,
+                     double start_time) {
+    SolidBox box{name, scene::as_vec<D>(node["min"]), scene::as_vec<D>(node["max"])};
     for (int a = 0; a < D; ++a) {
       const double need = layers * dx;
-      if (ghi(a) - glo(a) < need) {
-        widened = true;
-        const double mid = 0.5 * (glo(a) + ghi(a));
-        glo(a) = mid - 0.5 * need;
-        ghi(a) = mid + 0.5 * need;
+      if (box.hi(a) - box.lo(a) < need) {
+        box.widened = true;
+        const double mid = 0.5 * (box.lo(a) + box.hi(a));
+        box.lo(a) = mid - 0.5 * need;
+        box.hi(a) = mid + 0.5 * need;
       }
     }
-    gate = std::make_pair(glo, ghi);
-    walls.push_back({scene::as_vec<D>(g["min"]), scene::as_vec<D>(g["max"]),
-                     scene::as_vec<D>(g["velocity"]), g["start_time"].as<double>()});
-  }
+    boxes.push_back(box);
+    walls.push_back(
+        {scene::as_vec<D>(node["min"]), scene::as_vec<D>(node["max"]), velocity, start_time});
+  };
+  const YAML::Node geometry = scene.root()["geometry"];
+  if (const YAML::Node g = geometry["gate"])
+    add_box(g, "the gate", scene::as_vec<D>(g["velocity"]), g["start_time"].as<double>());
+  for (std::size_t k = 0; k < geometry["boxes"].size(); ++k)
+    add_box(geometry["boxes"][k], "geometry.boxes[" + std::to_string(k) + "]", Vec<D>::Zero(), 0.0);
 
   // Boundary particles first (their kernel share normalizes the porosity of Eq. 22), added to
   // the store after the fluid. Tank walls: `layers` layers outside each face, corners included;
@@ -221,13 +232,13 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     const bool wall = (x.array() > lo.array() - dx).all() && (x.array() < hi.array() + dx).all();
     boundary.push_back({x, -1, !wall});
   }
-  if (gate) {
-    for (const auto& x : lattice<D>(gate->first, gate->second, dx)) {
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    for (const auto& x : lattice<D>(boxes[b].lo, boxes[b].hi, dx)) {
       if ((x.array() > lo.array()).all() && (x.array() < hi.array()).all()) {
-        // The outer shell of the gate faces the fluid; its core is dummy.
-        const bool core = (x.array() > gate->first.array() + dx).all() &&
-                          (x.array() < gate->second.array() - dx).all();
-        boundary.push_back({x, 0, core});
+        // The outer shell of a box faces the fluid; its core is dummy.
+        const bool core = (x.array() > boxes[b].lo.array() + dx).all() &&
+                          (x.array() < boxes[b].hi.array() - dx).all();
+        boundary.push_back({x, static_cast<int>(b), core});
       }
     }
   }
@@ -259,17 +270,20 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     }
     const Vec<D> velocity = scene::as_vec<D>(region["velocity"]);
     for (const auto& x : lattice<D>(rlo, rhi, dx)) {
-      // A particle closer than dx/2 to the gate overlaps it (to round-off: a region may end
-      // exactly at the gate face).
+      // A particle closer than dx/2 to a box overlaps it (to round-off: a region may end
+      // exactly at the box's face).
       const double clearance = 0.5 * dx * (1.0 - 1e-6);
-      if (gate && (x.array() > gate->first.array() - clearance).all() &&
-          (x.array() < gate->second.array() + clearance).all()) {
+      for (const auto& box : boxes) {
+        if (!((x.array() > box.lo.array() - clearance).all() &&
+              (x.array() < box.hi.array() + clearance).all()))
+          continue;
         std::ostringstream text;
-        text << scene.location(region, key) << "the fluid region overlaps the gate at "
+        text << scene.location(region, key) << "the fluid region overlaps " << box.name << " at "
              << to_string<D>(x);
-        if (widened)
-          text << " (the gate is widened to " << layers << " particle layers, " << layers * dx * 1e3
-               << " mm, at dx = " << dx << " m: make it that thick or the spacing finer)";
+        if (box.widened)
+          text << " (" << box.name << " is widened to " << layers << " particle layers, "
+               << layers * dx * 1e3 << " mm, at dx = " << dx
+               << " m: make it that thick or the spacing finer)";
         throw IsphError(text.str());
       }
       candidates.push_back(x);

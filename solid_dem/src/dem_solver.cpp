@@ -174,7 +174,7 @@ std::vector<std::string> DemSolver<D>::active_terms() const {
   }
   if (settings_.rotation) terms.push_back("rotation");
   if (settings_.buoyancy) terms.push_back("still-water buoyancy (Eq. 26)");
-  if (!walls_.boxes.empty()) terms.push_back("moving walls");
+  if (walls_.any_moving()) terms.push_back("moving walls");
   return terms;
 }
 
@@ -187,7 +187,7 @@ std::vector<std::string> DemSolver<D>::enabled_terms() const {
   if (law && settings_.rotation && law->rolling_friction > 0) terms.push_back("rolling_resistance");
   if (settings_.rotation) terms.push_back("rotation");
   if (settings_.buoyancy && settings_.gravity.norm() > 0) terms.push_back("buoyancy");
-  if (law && !walls_.boxes.empty()) terms.push_back("moving_walls");
+  if (law && walls_.any_moving()) terms.push_back("moving_walls");
   return terms;
 }
 
@@ -363,7 +363,7 @@ void DemSolver<D>::compute_forces(double h) {
       }
       wall_index = walls_.planes.size();
       for (const auto& box : walls_.boxes) {
-        ++moving_wall_calls;
+        if (box.moving()) ++moving_wall_calls;
         if (box.touch(xi_pos, ri, t, c, skin)) {
           wall(c);
         } else {

@@ -192,6 +192,11 @@ WallSet<D> walls_from_scene(const scene::Scene& scene) {
     walls.boxes.push_back({"gate", scene::as_vec<D>(gate["min"]), scene::as_vec<D>(gate["max"]),
                            scene::as_vec<D>(gate["velocity"]), gate["start_time"].as<double>()});
   }
+  k = 0;
+  for (const auto& box : geometry["boxes"]) {
+    walls.boxes.push_back({"boxes[" + std::to_string(k++) + "]", scene::as_vec<D>(box["min"]),
+                           scene::as_vec<D>(box["max"]), Vec<D>::Zero(), 0.0});
+  }
   return walls;
 }
 

@@ -19,6 +19,7 @@ struct Effects {
   bool rotation = false;
   bool buoyancy = false;
   bool gate = false;
+  bool fixed_box = false;  // the same box, standing still
 };
 
 // A column of 2D beads settling onto the floor of a tank beside a gate, for 200 steps.
@@ -47,6 +48,10 @@ std::set<std::string> evaluated_terms(const Effects& e, std::set<std::string>* e
   walls.add_tank(Vec<2>(0, 0), Vec<2>(0.05, 0.1));
   if (e.gate) {
     walls.boxes.push_back({"gate", Vec<2>(0.0235, 0.0), Vec<2>(0.03, 0.05), Vec<2>(0, 0.1), 0.0});
+  }
+  if (e.fixed_box) {
+    walls.boxes.push_back(
+        {"boxes[0]", Vec<2>(0.0235, 0.0), Vec<2>(0.03, 0.05), Vec<2>::Zero(), 0.0});
   }
   DemSolver<2> solver(s, std::move(p), walls);
   solver.advance(200 * std::min(1e-4, solver.stable_dt()), 200);
@@ -86,6 +91,8 @@ TEST(EffectsOnDemand, RollingResistanceNeedsRotation) {
 TEST(EffectsOnDemand, BuoyancyAndMovingWalls) {
   expect_terms({.buoyancy = true}, {"normal_contact", "buoyancy"});
   expect_terms({.gate = true}, {"normal_contact", "moving_walls"});
+  // A fixed box (geometry.boxes) is a wall like the tank's: no moving-wall term.
+  expect_terms({.fixed_box = true}, {"normal_contact"});
 }
 
 TEST(EffectsOnDemand, WithoutAContactLawNoContactTermRuns) {

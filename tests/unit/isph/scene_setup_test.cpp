@@ -45,6 +45,47 @@ TEST(SceneSetup, RefusesARegionThatLeavesAGapAtASideWall) {
   }
 }
 
+// A fixed box (geometry.boxes) is a solid wall for the fluid: boundary particles fill it, and a
+// fluid region that overlaps it is refused with the box's name.
+TEST(SceneSetup, FixedBoxesAreWallsAndRegionsMustNotOverlapThem) {
+  const std::string text = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.01, dt: 1.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.1, 0.1]}
+  boxes:
+    - {min: [0.07, 0], max: [0.09, 0.02]}
+    - {min: [0.02, 0.06], max: [0.04, 0.08]}
+fluid:
+  executable: isph
+  particle_spacing: 0.005
+  regions:
+    - {min: [0, 0], max: [0.05, 0.05]}
+)";
+  const auto solver = solver_from(text, "boxes.yaml");
+  const auto& p = solver.particles();
+  std::size_t in_box = 0, facing = 0;
+  for (std::size_t i = p.fluid_count; i < p.size(); ++i) {
+    const auto& x = p.position[i];
+    if (!(x(0) > 0.07 && x(0) < 0.09 && x(1) > 0 && x(1) < 0.02)) continue;
+    ++in_box;
+    if (!p.is_dummy(i)) ++facing;
+    EXPECT_EQ(p.moving_wall[i], 0);
+  }
+  EXPECT_EQ(in_box, 16u);  // the 4 x 4 lattice points of the box
+  EXPECT_EQ(facing, 12u);  // its shell faces the fluid, the 2 x 2 core is dummy
+  std::string overlapping = text;
+  overlapping.replace(overlapping.find("max: [0.05, 0.05]}"), 18, "max: [0.05, 0.07]}");
+  try {
+    solver_from(overlapping, "boxes.yaml");
+    FAIL() << "the overlap was not refused";
+  } catch (const IsphError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("key 'fluid.regions[0]'"), std::string::npos) << what;
+    EXPECT_NE(what.find("overlaps geometry.boxes[1]"), std::string::npos) << what;
+  }
+}
+
 // A region's initial velocity reaches its particles; a particle faster than fluid.max_speed
 // stops the run naming the particle, its speed and the bound.
 TEST(SceneSetup, RegionVelocityAndTheSpeedBound) {

@@ -83,6 +83,9 @@ TEST(EffectsOnDemand, EachNamedTermRunsAndNoOther) {
       calls_after_steps("viscosity: false",
                         "gate: {min: [0.06, 0], max: [0.075, 0.08], velocity: [0, 0.68]}"),
       {"moving_walls"});
+  // The same box fixed (geometry.boxes): boundary particles, but no moving-wall term.
+  expect_exactly(
+      calls_after_steps("viscosity: false", "boxes: [{min: [0.06, 0], max: [0.075, 0.08]}]"), {});
 }
 
 TEST(EffectsOnDemand, SolidsBringPorosityAndTheirForces) {

@@ -47,12 +47,14 @@ struct PorousResistance {
   double beta_c = 1.1;
 };
 
-// A box-shaped wall moving at a constant velocity from start_time (the gate).
+// A solid box inside the tank, fixed (a hopper's plate, a pedestal) or moving at a constant
+// velocity from start_time (the gate).
 template <int D>
-struct MovingWall {
+struct BoxWall {
   Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();  // m, at t = 0
   Vec<D> velocity = Vec<D>::Zero();                 // m/s
   double start_time = 0.0;                          // s
+  bool moving() const { return velocity != Vec<D>::Zero(); }
 };
 
 template <int D>
@@ -120,8 +122,7 @@ struct RelaxationResult {
 template <int D>
 class IsphSolver {
  public:
-  IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
-             std::vector<MovingWall<D>> walls);
+  IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles, std::vector<BoxWall<D>> walls);
 
   // Largest stable step for the current state (s): CFL, viscous and body-force limits.
   double stable_dt() const;
@@ -173,10 +174,11 @@ class IsphSolver {
   double zone_porosity(const Vec<D>& x) const;
   double zone_d50(const Vec<D>& x) const;
   Vec<D> wall_velocity(int wall) const;
+  bool walls_move() const;
 
   IsphSettings<D> s_;
   FluidParticles<D> p_;
-  std::vector<MovingWall<D>> walls_;
+  std::vector<BoxWall<D>> walls_;
   Kernel<D> kernel_;
   CellGrid<D> grid_;
   PressurePoissonSolver ppe_;

@@ -1,8 +1,9 @@
 // Walls the particles collide with: infinite planes (tank sides, inclines) and axis-aligned
-// boxes that may move at a prescribed velocity (the gate of the dam break). Both solvers read
-// them from the scene's shared `geometry`.
+// boxes, fixed (a hopper's plates, a pedestal) or moving at a prescribed velocity (the gate of
+// the dam break). Both solvers read them from the scene's shared `geometry`.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,7 @@ struct BoxWall {
 
   Vec<D> offset(double t) const { return velocity * std::max(0.0, t - start_time); }
   Vec<D> velocity_at(double t) const { return t >= start_time ? velocity : Vec<D>::Zero(); }
+  bool moving() const { return velocity != Vec<D>::Zero(); }
 
   bool touch(const Vec<D>& centre, double radius, double t, WallContact<D>& c,
              double skin = 0.0) const {
@@ -66,6 +68,9 @@ struct WallSet {
   std::vector<PlaneWall<D>> planes;
   std::vector<BoxWall<D>> boxes;
   std::size_t size() const { return planes.size() + boxes.size(); }
+  bool any_moving() const {
+    return std::any_of(boxes.begin(), boxes.end(), [](const BoxWall<D>& b) { return b.moving(); });
+  }
 
   // The 2 D walls of a closed tank [lo, hi], normals pointing inwards.
   void add_tank(const Vec<D>& lo, const Vec<D>& hi) {
