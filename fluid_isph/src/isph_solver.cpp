@@ -673,6 +673,11 @@ void IsphSolver<D>::correct(double dt) {
       }
     });
   }
+  // Where each particle was, for the boxes: a particle that enters one is put back through the
+  // face it crossed.
+  if (!walls_.empty())
+    start_position_.assign(p_.position.begin(),
+                           p_.position.begin() + static_cast<long>(p_.fluid_count));
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {
     p_.position[i] += dt * p_.velocity[i] / p_.porosity[i];  // interstitial velocity
@@ -688,11 +693,11 @@ void IsphSolver<D>::correct(double dt) {
     });
   }
   time_ += dt;
-  keep_out_of_walls();
+  keep_out_of_walls(dt);
 }
 
 template <int D>
-void IsphSolver<D>::keep_out_of_walls() {
+void IsphSolver<D>::keep_out_of_walls(double dt) {
   // Free-surface particles carry p = 0 and so feel no wall pressure: a jet along the floor or a
   // splash onto a wall could pass through the boundary layers. The walls are known exactly,
   // so a fluid particle that comes closer than dx/2 is put back at dx/2 with its velocity into
@@ -717,19 +722,33 @@ void IsphSolver<D>::keep_out_of_walls() {
       const Vec<D> lo = wall.lo + shift - Vec<D>::Constant(gap),
                    hi = wall.hi + shift + Vec<D>::Constant(gap);
       if (!((x.array() > lo.array()).all() && (x.array() < hi.array()).all())) continue;
-      int axis = 0;
+      // Out through the face the particle crossed during the step (the box's own motion
+      // included), else the nearest. Sent to the nearest face regardless, the particles that
+      // enter a rising gate's side near its lower edge land on its bottom face, on the x of the
+      // particles coming from below: two particles at one place, which the next pressure solve
+      // shoots apart (the gate from rest at dx = 0.3 mm: 25 m/s within 35 steps).
+      const Vec<D> before = wall.velocity * std::max(0.0, time_ - dt - wall.start_time);
+      const Vec<D> lo0 = wall.lo + before - Vec<D>::Constant(gap),
+                   hi0 = wall.hi + before + Vec<D>::Constant(gap);
+      const Vec<D>& x0 = start_position_[i];
+      int axis = -1;
       double depth = std::numeric_limits<double>::infinity();
       bool to_high = false;
-      for (int a = 0; a < D; ++a) {
-        if (x(a) - lo(a) < depth) {
-          depth = x(a) - lo(a);
+      auto consider = [&](int a, double d, bool high) {
+        if (d < depth) {
+          depth = d;
           axis = a;
-          to_high = false;
+          to_high = high;
         }
-        if (hi(a) - x(a) < depth) {
-          depth = hi(a) - x(a);
-          axis = a;
-          to_high = true;
+      };
+      for (int a = 0; a < D; ++a) {
+        if (x0(a) <= lo0(a)) consider(a, x(a) - lo(a), false);
+        if (x0(a) >= hi0(a)) consider(a, hi(a) - x(a), true);
+      }
+      if (axis < 0) {
+        for (int a = 0; a < D; ++a) {
+          consider(a, x(a) - lo(a), false);
+          consider(a, hi(a) - x(a), true);
         }
       }
       const double wall_v = wall_velocity(static_cast<int>(w))(axis);

@@ -169,7 +169,7 @@ class IsphSolver {
   void solve_pressure(double dt);
   void release_enclosed_groups();
   void correct(double dt);
-  void keep_out_of_walls();
+  void keep_out_of_walls(double dt);  // dt: the step just taken
   void check_state() const;
   double zone_porosity(const Vec<D>& x) const;
   double zone_d50(const Vec<D>& x) const;
@@ -192,8 +192,9 @@ class IsphSolver {
   std::vector<int> nbr_;
   std::vector<Vec<D>> nbr_r_;
   std::vector<double> nbr_w_, nbr_f_;
-  std::vector<Vec<D>> predicted_;  // v*
-  std::vector<Vec<D>> shift_;      // particle shifting of this step
+  std::vector<Vec<D>> predicted_;       // v*
+  std::vector<Vec<D>> shift_;           // particle shifting of this step
+  std::vector<Vec<D>> start_position_;  // fluid positions at the start of the step (boxes only)
   std::vector<double> eddy_viscosity_;
   std::vector<double> kernel_density_;  // density that sets each particle's volume in the sums
   double time_ = 0.0;
