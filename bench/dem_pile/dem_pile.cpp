@@ -2,6 +2,7 @@
 // 2D or 3D): pours until the beads are at rest, prints the heap's angle, flanks, apex and packing
 // fraction, and appends them to a CSV.
 //   dem_pile configs/validation/dem_pile_3d.yaml [--threads 2] [--csv bench/results/dem_pile.csv]
+//            [--beads final_beads.csv]
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -16,18 +17,31 @@
 
 using namespace cosim;
 
+// Pours, measures, and writes the beads' final positions and radii to `beads` (if named).
 template <int D>
-validation::Heap run(const scene::Scene& scene) {
-  return validation::pour_heap<D>(scene, dem::build_solver<D>(scene));
+validation::Heap run(const scene::Scene& scene, const std::string& beads) {
+  auto solver = dem::build_solver<D>(scene);
+  const auto heap = validation::pour_heap<D>(scene, solver);
+  if (!beads.empty()) {
+    std::ofstream out(beads);
+    const auto& p = solver.particles();
+    out << (D == 2 ? "x,y,radius,fixed\n" : "x,y,z,radius,fixed\n");
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      for (int a = 0; a < D; ++a) out << p.position[k](a) << ',';
+      out << p.radius[k] << ',' << int(p.fixed[k]) << '\n';
+    }
+  }
+  return heap;
 }
 
 int main(int argc, char** argv) {
   CLI::App app{"angle of repose by the fixed-funnel method"};
-  std::string path, csv;
+  std::string path, csv, beads;
   int threads = 2;
   app.add_option("scene", path, "a dem_pile scene")->required();
   app.add_option("--threads", threads, "OpenMP threads");
   app.add_option("--csv", csv, "append a row to this CSV");
+  app.add_option("--beads", beads, "write the final bead positions to this CSV");
   CLI11_PARSE(app, argc, argv);
   omp_set_num_threads(threads);
   try {
@@ -35,7 +49,7 @@ int main(int argc, char** argv) {
         path, scene::scene_schema(scene::unchecked_section("fluid"), dem::solid_section_schema()));
     const auto t0 = std::chrono::steady_clock::now();
     const int dim = scene.root()["dimension"].as<int>();
-    const auto heap = dim == 2 ? run<2>(scene) : run<3>(scene);
+    const auto heap = dim == 2 ? run<2>(scene, beads) : run<3>(scene, beads);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s: angle of repose %.1f degrees (flanks", path.c_str(), heap.angle());

@@ -137,8 +137,13 @@ DemSolver<D>::DemSolver(DemSettings<D> settings, ParticleStore<D> particles, Wal
   inverse_mass_.resize(p_.size());
   inverse_inertia_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    inverse_mass_[i] = 1.0 / p_.mass[i];
-    inverse_inertia_[i] = 1.0 / p_.inertia[i];
+    const bool fixed = p_.fixed[i] != 0;
+    inverse_mass_[i] = fixed ? 0.0 : 1.0 / p_.mass[i];
+    inverse_inertia_[i] = fixed ? 0.0 : 1.0 / p_.inertia[i];
+    if (fixed) {
+      p_.velocity[i].setZero();
+      p_.angular_velocity[i].setZero();
+    }
   }
   for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
 }
@@ -352,7 +357,8 @@ void DemSolver<D>::compute_forces(double h) {
         torque += r.torque;
       };
       WallContact<D> c;
-      // Only the planes that were near at the last list build can be within reach.
+      // Only the planes that were near at the last list build can be within reach (none for a
+      // fixed particle: it does not move, so a wall cannot push it).
       for (std::uint64_t near = near_planes_[i]; near != 0; near &= near - 1) {
         wall_index = static_cast<std::size_t>(std::countr_zero(near));
         if (walls_.planes[wall_index].touch(xi_pos, ri, c, skin)) {
@@ -363,6 +369,7 @@ void DemSolver<D>::compute_forces(double h) {
       }
       wall_index = walls_.planes.size();
       for (const auto& box : walls_.boxes) {
+        if (p_.fixed[i]) break;
         if (box.moving()) ++moving_wall_calls;
         if (box.touch(xi_pos, ri, t, c, skin)) {
           wall(c);
@@ -415,6 +422,7 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
     grid_.for_each_near(p_.position[i], [&](int j) {
       const std::size_t other = static_cast<std::size_t>(j);
       if (other <= i) return;  // half list: each pair once, held by its lower index
+      if (p_.fixed[i] && p_.fixed[other]) return;  // neither moves
       const double reach = p_.radius[i] + p_.radius[other] + skin;
       if ((p_.position[i] - p_.position[other]).squaredNorm() < reach * reach)
         mine.push_back(other);
@@ -437,7 +445,7 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
     std::uint64_t near = 0;
     for (std::size_t w = 0; w < planes; ++w) {
       WallContact<D> c;
-      if (walls_.planes[w].touch(p_.position[i], p_.radius[i], c, skin)) {
+      if (!p_.fixed[i] && walls_.planes[w].touch(p_.position[i], p_.radius[i], c, skin)) {
         near |= std::uint64_t{1} << w;
       } else {
         history_.wall(i, w) = ContactMemory<D>{};
@@ -450,8 +458,8 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
-      const double mi = p_.mass[i], mj = p_.mass[list_[k]];
-      pair_root_mass_[k] = std::sqrt(mi * mj / (mi + mj));
+      // A fixed partner has infinite mass: the reduced mass is the other's.
+      pair_root_mass_[k] = std::sqrt(1.0 / (inverse_mass_[i] + inverse_mass_[list_[k]]));
     }
   }
   // Reverse index: for each particle the slots of the pairs in which it is the higher index,
@@ -465,15 +473,19 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
 }
 
 template <int D>
-void DemSolver<D>::kick(double h) {
+bool DemSolver<D>::kick(double h) {
   const std::size_t n = p_.size();
   const bool rotation = settings_.rotation;
-#pragma omp parallel for schedule(static)
+  int finite = 1;
+#pragma omp parallel for schedule(static) reduction(& : finite)
   for (std::size_t i = 0; i < n; ++i) {
     p_.velocity[i] += (h * inverse_mass_[i]) * (p_.force[i] + p_.external_force[i]);
     if (rotation) p_.angular_velocity[i] += (h * inverse_inertia_[i]) * p_.torque[i];  // Eq. 27
+    finite &= p_.position[i].allFinite() && p_.velocity[i].allFinite() &&
+              p_.angular_velocity[i].allFinite();
   }
   if (rotation) terms_.count("rotation", n);
+  return finite != 0;
 }
 
 template <int D>
@@ -508,16 +520,8 @@ void DemSolver<D>::drift(double h) {
 }
 
 template <int D>
-void DemSolver<D>::check_finite() const {
-  const std::size_t n = p_.size();
-  int finite = 1;
-#pragma omp parallel for schedule(static) reduction(& : finite)
-  for (std::size_t i = 0; i < n; ++i) {
-    finite &= p_.position[i].allFinite() && p_.velocity[i].allFinite() &&
-              p_.angular_velocity[i].allFinite();
-  }
-  if (finite) return;
-  for (std::size_t i = 0; i < n; ++i) {
+void DemSolver<D>::report_non_finite() const {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
     const char* quantity = !p_.position[i].allFinite()           ? "position"
                            : !p_.velocity[i].allFinite()         ? "velocity"
                            : !p_.angular_velocity[i].allFinite() ? "angular velocity"
@@ -553,6 +557,7 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
     }
   }
   for (unsigned k = 0; k < substeps; ++k) {
+    bool finite = true;
     if (settings_.integrator == Integrator::VelocityVerlet) {
       if (!forces_valid_) compute_forces(0.0);
       auto t0 = Clock::now();
@@ -561,18 +566,18 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
       seconds_.integration += since(t0);
       compute_forces(h);
       t0 = Clock::now();
-      kick(0.5 * h);
+      finite = kick(0.5 * h);
       seconds_.integration += since(t0);
     } else {
       compute_forces(h);
       auto t0 = Clock::now();
-      kick(h);
+      finite = kick(h);  // a finite velocity keeps a finite position finite in the drift
       drift(h);
       time_ += h;
       seconds_.integration += since(t0);
     }
     ++steps_;
-    check_finite();
+    if (!finite) report_non_finite();
   }
 }
 

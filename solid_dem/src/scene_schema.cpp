@@ -55,6 +55,9 @@ scene::Key solid_section_schema() {
                   .at_least(0)
                   .fallback("0")
                   .meaning("adds a random U(-jitter, jitter) to each velocity component"),
+              Key::boolean("fixed").fallback("false").meaning(
+                  "the region's particles never move (a rough base of glued beads); they touch "
+                  "the others as walls of infinite mass"),
           })
           .fallback("[]")
           .meaning("regions filled with particles; ids follow the largest id of `particles`"));

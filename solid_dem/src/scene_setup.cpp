@@ -241,7 +241,14 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
     } else {
       fill_lattice<D>(scene, region, key, particles, next_id);
     }
-    jitter_velocities<D>(region, particles, first);
+    if (region["fixed"].as<bool>()) {
+      for (std::size_t i = first; i < particles.size(); ++i) {
+        particles.fixed[i] = 1;
+        particles.velocity[i].setZero();
+      }
+    } else {
+      jitter_velocities<D>(region, particles, first);
+    }
   }
   DemSolver<D> solver(std::move(settings), std::move(particles), walls_from_scene<D>(scene));
   check_initial_state<D>(scene, solver, solid["max_initial_overlap"].as<double>());

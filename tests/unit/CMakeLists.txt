@@ -12,7 +12,8 @@ target_link_libraries(scene_tests PRIVATE cosim_orchestrator GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scene_tests TEST_PREFIX "scene." DISCOVERY_TIMEOUT 30)
 
-add_executable(dem_tests dem/dem_solver_test.cpp dem/term_evaluations_test.cpp dem/contact_history_test.cpp)
+add_executable(dem_tests dem/dem_solver_test.cpp dem/term_evaluations_test.cpp dem/contact_history_test.cpp
+                         dem/fixed_particles_test.cpp)
 target_link_libraries(dem_tests PRIVATE dem_core GTest::gtest_main)
 gtest_discover_tests(dem_tests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 30)
 

@@ -57,15 +57,22 @@ Heap measure_heap(const scene::Scene& scene, const dem::DemSolver<D>& solver) {
   const auto boxes = scene.root()["geometry"]["boxes"];
   const Vec<D> lo = scene::as_vec<D>(boxes[0]["min"]), hi = scene::as_vec<D>(boxes[0]["max"]);
   const int up = D - 1;
-  const double base = hi(up), outlet = boxes[1]["min"][up].as<double>();
+  const double outlet = boxes[1]["min"][up].as<double>();
   const Vec<D> centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  // The heap stands on the pedestal's top, or on the fixed beads that roughen it.
+  double base = hi(up);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.fixed[k] && p.position[k](up) > hi(up))
+      base = std::max(base, p.position[k](up) + p.radius[k]);
+  }
   double d = 0.0;
   for (double r : p.radius) d += 2.0 * r / static_cast<double>(p.size());
   heap.mean_diameter = d;
   std::vector<std::size_t> on_pedestal;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Vec<D>& x = p.position[k];
-    if (x(up) < base) {
+    if (p.fixed[k]) continue;
+    if (x(up) < hi(up)) {
       (x(0) < centre(0) ? heap.spilled_low : heap.spilled_high) += 1;
       continue;
     }
@@ -148,7 +155,7 @@ Heap measure_heap(const scene::Scene& scene, const dem::DemSolver<D>& solver) {
 // Runs the scene until the beads are at rest (after 0.5 s at least; at most to time.end) and
 // measures the heap.
 template <int D>
-Heap pour_heap(const scene::Scene& scene, dem::DemSolver<D> solver) {
+Heap pour_heap(const scene::Scene& scene, dem::DemSolver<D>& solver) {
   const double t_end = scene.root()["time"]["end"].as<double>();
   const unsigned substeps = static_cast<unsigned>(std::ceil(0.05 / solver.stable_dt()));
   while (solver.time() < t_end - 1e-9) {

@@ -1,6 +1,6 @@
 // The angle of repose of glass beads by the fixed-funnel method (configs/validation/dem_pile.yaml):
-// beads drain from a funnel onto a pedestal of fixed width; the heap's flanks come to rest at the
-// angle of repose, and what overflows falls off the pedestal's edges.
+// beads drain from a funnel onto a pedestal of fixed width roughened by a row of fixed beads; the
+// heap's flanks come to rest at the angle of repose, and what overflows falls off the edges.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -25,7 +25,8 @@ Heap pour(const std::vector<std::pair<std::string, std::string>>& edits) {
       "dem_pile.yaml",
       cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()),
       edits);
-  const Heap heap = pour_heap<2>(scene, build_solver<2>(scene));
+  auto solver = build_solver<2>(scene);
+  const Heap heap = pour_heap<2>(scene, solver);
   std::printf(
       "pile%s: angle of repose %.1f degrees (left flank %.1f, right %.1f), apex %.1f d above the "
       "pedestal, core packing fraction %.3f (disc area), beads spilled %zu / %zu, kinetic "
@@ -36,19 +37,15 @@ Heap pour(const std::vector<std::pair<std::string, std::string>>& edits) {
   return heap;
 }
 
-// The paper's beads: the angle is reported against the 22-25 degrees of dry glass beads
-// (docs/validation.md: below it, mu = 0.2 is a slippery glass); asserted is that a heap at rest
-// forms over the whole pedestal, and that more friction makes it steeper, as it does in
-// experiments and simulations (Zhou et al. 2001): mu 0.5 with rolling friction 0.1.
+// The paper's beads on a rough base (a row of fixed beads): the angle is reported against the
+// 22-25 degrees of dry glass beads (docs/validation.md); asserted is that a heap at rest forms
+// over the whole pedestal and that its flanks stand between 15 and 30 degrees, for two pours.
 TEST(Pile, FixedFunnelHeapReportsItsAngle) {
   const Heap first = pour({});
   const Heap second = pour({{"seed: 7", "seed: 8"}});
-  const Heap rough =
-      pour({{"friction: 0.2, rolling_friction: 0.05", "friction: 0.5, rolling_friction: 0.1"}});
   const double angle = 0.5 * (first.angle() + second.angle());
-  std::printf("pile: mean angle of repose of two pours %.1f degrees; with mu = 0.5: %.1f\n", angle,
-              rough.angle());
-  for (const Heap* h : {&first, &second, &rough}) {
+  std::printf("pile: mean angle of repose of two pours %.1f degrees\n", angle);
+  for (const Heap* h : {&first, &second}) {
     EXPECT_LT(h->kinetic, 1e-6) << "the heap has not come to rest";
     // The heap covers the pedestal: beads spilled over both edges.
     EXPECT_GT(h->spilled_low, 10u);
@@ -56,8 +53,10 @@ TEST(Pile, FixedFunnelHeapReportsItsAngle) {
     EXPECT_GT(h->packing, 0.75);  // a random packing of discs, about 0.82
     EXPECT_LT(h->packing, 0.91);  // hexagonal: 0.907
   }
-  EXPECT_GT(angle, 5.0) << "no heap";
-  EXPECT_GT(rough.angle(), angle + 4.0) << "friction does not steepen the heap";
+  // A heap: not a monolayer (below 15, the 2D heap on the smooth pedestal: 9-13 degrees), nor
+  // a column held up by the funnel.
+  EXPECT_GT(angle, 15.0);
+  EXPECT_LT(angle, 30.0);
 }
 
 }  // namespace

@@ -107,12 +107,14 @@ class DemSolver {
  private:
   void compute_forces(double h);
   void update_neighbour_list(double onset_skin);
-  void kick(double h);
+  // Returns whether every position, velocity and spin is finite (checked in the same pass).
+  bool kick(double h);
   // Velocity Verlet's first half in one pass: kick by h/2, drift by h, and predict the
   // end-of-step velocities for the dissipative forces.
   void kick_drift_predict(double h);
   void drift(double h);
-  void check_finite() const;
+  // Throws naming the first particle with a non-finite position, velocity or spin.
+  void report_non_finite() const;
   // Calls pair(i, j, overlap) for touching pairs (i < j) and wall(i, overlap) for wall contacts.
   template <typename PairVisit, typename WallVisit>
   void for_each_overlap(PairVisit&& pair, WallVisit&& wall) const;

@@ -39,11 +39,13 @@ struct ParticleStore {
   std::vector<Vec<D>> force;              // N: contacts, gravity, buoyancy (not external)
   std::vector<Spin<D>> torque;            // N m
   std::vector<Vec<D>> external_force;     // N: from the coupling (fluid drag), held over a step
+  // 1: the particle never moves (a glued bead of a rough base): infinite mass in contacts.
+  std::vector<std::uint8_t> fixed;
 
   std::size_t size() const { return id.size(); }
 
-  void add(std::uint64_t particle_id, const Vec<D>& x, const Vec<D>& v, double diameter,
-           double rho) {
+  void add(std::uint64_t particle_id, const Vec<D>& x, const Vec<D>& v, double diameter, double rho,
+           bool is_fixed = false) {
     id.push_back(particle_id);
     position.push_back(x);
     velocity.push_back(v);
@@ -55,6 +57,8 @@ struct ParticleStore {
     force.push_back(Vec<D>::Zero());
     torque.push_back(Spin<D>::Zero());
     external_force.push_back(Vec<D>::Zero());
+    fixed.push_back(is_fixed);
+    if (is_fixed) velocity.back().setZero();
   }
 };
 
