@@ -726,7 +726,8 @@ void IsphSolver<D>::keep_out_of_walls(double dt) {
       // included), else the nearest. Sent to the nearest face regardless, the particles that
       // enter a rising gate's side near its lower edge land on its bottom face, on the x of the
       // particles coming from below: two particles at one place, which the next pressure solve
-      // shoots apart (the gate from rest at dx = 0.3 mm: 25 m/s within 35 steps).
+      // shoots apart (the gate from rest, water only, dx = 0.3 mm: peak speed in the first 3 ms
+      // 7.2 m/s that way, 4.5 m/s this way; docs/performance.md).
       const Vec<D> before = wall.velocity * std::max(0.0, time_ - dt - wall.start_time);
       const Vec<D> lo0 = wall.lo + before - Vec<D>::Constant(gap),
                    hi0 = wall.hi + before + Vec<D>::Constant(gap);

@@ -369,7 +369,7 @@ void DemSolver<D>::compute_forces(double h) {
       }
       wall_index = walls_.planes.size();
       for (const auto& box : walls_.boxes) {
-        if (p_.fixed[i]) break;
+        if (p_.fixed[i]) break;  // a fixed particle is pushed by no wall
         if (box.moving()) ++moving_wall_calls;
         if (box.touch(xi_pos, ri, t, c, skin)) {
           wall(c);

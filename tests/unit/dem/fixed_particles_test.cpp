@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "cosim/common/scene_sections.hpp"
 #include "cosim/dem/dem_solver.hpp"
+#include "cosim/dem/scene_schema.hpp"
+#include "cosim/dem/scene_setup.hpp"
 
 using namespace cosim::dem;
 
@@ -45,4 +49,34 @@ TEST(FixedParticles, ABeadReboundsFromAFixedBeadAsFromAWall) {
     EXPECT_EQ(after.position[0], cosim::Vec<3>::Zero()) << "the fixed bead moved";
     EXPECT_EQ(after.velocity[0], cosim::Vec<3>::Zero());
   }
+}
+
+// A fill region of fixed particles that is given a velocity is refused, naming the region.
+TEST(FixedParticles, AMovingFixedRegionIsRefused) {
+  const std::string text = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.01, dt: 1.0e-4}
+geometry:
+  tank: {min: [0, 0], max: [0.1, 0.1]}
+solid:
+  executable: dem
+  fill:
+    - {min: [0, 0], max: [0.05, 0.003], diameter: 2.7e-3, density: 2500, fixed: true,
+       velocity: [0, -0.1]}
+  contact: {stiffness: 1000, restitution: 0.5}
+)";
+  const auto schema =
+      cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema());
+  try {
+    build_solver<2>(cosim::scene::Scene::parse(text, "fixed.yaml", schema));
+    FAIL() << "the moving fixed region was not refused";
+  } catch (const DemError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("fixed.yaml:9:7: key 'solid.fill[0]'"), std::string::npos) << what;
+    EXPECT_NE(what.find("fixed particles do not move"), std::string::npos) << what;
+  }
+  const std::string still =
+      text.substr(0, text.find(",\n       velocity")) + "}\n" + text.substr(text.find("  contact"));
+  const auto solver = build_solver<2>(cosim::scene::Scene::parse(still, "fixed.yaml", schema));
+  EXPECT_EQ(solver.particles().fixed[0], 1);
 }
