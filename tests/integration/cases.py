@@ -348,6 +348,19 @@ def restart_dem_bitwise(bindir):
     split.cleanup()
 
 
+def restart_dem_fixed_bitwise(bindir):
+    """Fixed boxes (geometry.boxes) and fixed particles (solid.fill[].fixed): beads drained onto
+    glued beads; the restart must be bitwise and the glued beads must not have moved."""
+    straight, split = _straight_and_split(bindir, "dem_funnel.yaml", 310)
+    a, b = straight.final_state("solid"), split.final_state("solid")
+    same_bits(a, b, "dem final checkpoint")
+    y = a["position"].reshape(-1, 2)[:, 1]
+    check(np.all(np.abs(y[:11] - (0.005 + 1.35e-3)) < 1e-15), "a fixed bead moved: %s" % y[:11])
+    check(np.any(y[11:] < 0.03), "no bead left the funnel: the case proves nothing")
+    straight.cleanup()
+    split.cleanup()
+
+
 def integration_dem_subcycles(bindir):
     run = Run(bindir, "dem_column.yaml")
     run()
