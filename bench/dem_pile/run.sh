@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Angle of repose by the fixed-funnel method: the 2D scene of validation.dem.Pile (and its two
-# variants) and the 3D scene, results appended to bench/results/dem_pile.csv.
+# variants) and the 3D scene (and its frictional variant), results appended to
+# bench/results/dem_pile.csv; the figures docs/figures/pile_2d.png and pile_3d.png. About 25
+# minutes on 2 cores (the 3D pours take 8 minutes each).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="$root/bench/results"
@@ -13,7 +15,13 @@ sed 's/friction: 0.2, rolling_friction: 0.05/friction: 0.5, rolling_friction: 0.
   "$v/dem_pile.yaml" > "$tmp/dem_pile_mu05.yaml"
 sed 's/friction: 0.2, rolling_friction: 0.05/friction: 0.5, rolling_friction: 0.1/' \
   "$v/dem_pile_3d.yaml" > "$tmp/dem_pile_3d_mu05.yaml"
-for scene in "$v/dem_pile.yaml" "$tmp/dem_pile_seed8.yaml" "$tmp/dem_pile_mu05.yaml" \
-  "$v/dem_pile_3d.yaml" "$tmp/dem_pile_3d_mu05.yaml"; do
-  "$root/build/bin/dem_pile" "$scene" --threads "${THREADS:-2}" --csv "$out/dem_pile.csv"
-done
+pile() { "$root/build/bin/dem_pile" "$@" --threads "${THREADS:-2}" --csv "$out/dem_pile.csv"; }
+pile "$v/dem_pile.yaml" --beads "$out/dem_pile_2d_beads.csv"
+pile "$tmp/dem_pile_seed8.yaml"
+pile "$tmp/dem_pile_mu05.yaml"
+pile "$v/dem_pile_3d.yaml" --beads "$out/dem_pile_3d_beads.csv"
+pile "$tmp/dem_pile_3d_mu05.yaml"
+"$root/scripts/plot" heap "$out/dem_pile_2d_beads.csv" --scene "$v/dem_pile.yaml" \
+  -o "$root/docs/figures/pile_2d.png"
+"$root/scripts/plot" heap "$out/dem_pile_3d_beads.csv" --scene "$v/dem_pile_3d.yaml" \
+  -o "$root/docs/figures/pile_3d.png"
