@@ -142,7 +142,7 @@ class SessionD : public protocol::PartnerSession {
   void write_frame(std::uint64_t step) {
     const auto& p = solver_.particles();
     const std::size_t n = p.size();
-    std::vector<double> x[3], v[3], w[3], diameter(n);
+    std::vector<double> x[3], v[3], w[3], diameter(n), fixed(n);
     constexpr int S = D == 2 ? 1 : 3;
     for (int a = 0; a < 3; ++a) {
       x[a].resize(n);
@@ -156,6 +156,7 @@ class SessionD : public protocol::PartnerSession {
       }
       for (int a = 0; a < S; ++a) w[a][i] = p.angular_velocity[i](a);
       diameter[i] = 2.0 * p.radius[i];
+      fixed[i] = p.fixed[i];
     }
     std::vector<const std::vector<double>*> position, velocity, spin;
     for (int a = 0; a < D; ++a) {
@@ -164,7 +165,10 @@ class SessionD : public protocol::PartnerSession {
     }
     for (int a = 0; a < S; ++a) spin.push_back(&w[a]);
     frames_->write(step, solver_.time(), p.id, position,
-                   {{"velocity", velocity}, {"angular_velocity", spin}, {"diameter", {&diameter}}});
+                   {{"velocity", velocity},
+                    {"angular_velocity", spin},
+                    {"diameter", {&diameter}},
+                    {"fixed", {&fixed}}});
   }
 
   DemSolver<D> solver_;
