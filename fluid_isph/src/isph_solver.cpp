@@ -98,6 +98,7 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
   if (walls_move()) terms.push_back("moving walls");
   if (s_.shifting > 0)
     terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
+  if (s_.adaptive_smoothing) terms.push_back("smoothing length following the particle volume");
   return terms;
 }
 
@@ -133,7 +134,19 @@ template <int D>
 void IsphSolver<D>::find_neighbours() {
   const auto t0 = Clock::now();
   const std::size_t n = p_.size();
-  const double support = kernel_.support();
+  double support = kernel_.support();
+  const bool adaptive = s_.adaptive_smoothing;
+  if (adaptive) {
+    // A fluid particle thinned by the solids (volume m / (eps rho) above the lattice's) widens
+    // its kernel with its spacing, so that it keeps the neighbours of the clear water.
+    smoothing_.assign(n, kernel_.h());
+    for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+      const double ratio = p_.mass[i] / (p_.porosity[i] * s_.density * s_.lattice_volume);
+      smoothing_[i] = kernel_.h() * std::clamp(std::pow(ratio, 1.0 / D), 1.0, 2.0);
+    }
+    support *= *std::max_element(smoothing_.begin(), smoothing_.end()) / kernel_.h();
+  }
+  const double support_per_h = kernel_.support() / kernel_.h();
   grid_.build(p_.position, support);
   nbr_start_.assign(n + 1, 0);
   std::vector<std::size_t> count(n, 0);
@@ -145,7 +158,10 @@ void IsphSolver<D>::find_neighbours() {
       if (static_cast<std::size_t>(j) == i) return;
       const Vec<D> r = xi - p_.position[j];
       const double r2 = r.squaredNorm();
-      if (r2 >= support * support) return;
+      const double reach =
+          adaptive ? support_per_h * 0.5 * (smoothing_[i] + smoothing_[static_cast<std::size_t>(j)])
+                   : support;
+      if (r2 >= reach * reach) return;
       use(j, r, r2);
     });
   };
@@ -168,8 +184,14 @@ void IsphSolver<D>::find_neighbours() {
       const double dist = std::sqrt(r2);
       nbr_[k] = j;
       nbr_r_[k] = r;
-      nbr_w_[k] = kernel_.w(dist);
-      nbr_f_[k] = dist > 0 ? kernel_.dw_dr(dist) / dist : 0.0;
+      if (adaptive) {
+        const double h = 0.5 * (smoothing_[i] + smoothing_[static_cast<std::size_t>(j)]);
+        nbr_w_[k] = kernel_.w_at(dist, h);
+        nbr_f_[k] = dist > 0 ? kernel_.dw_dr_at(dist, h) / dist : 0.0;
+      } else {
+        nbr_w_[k] = kernel_.w(dist);
+        nbr_f_[k] = dist > 0 ? kernel_.dw_dr(dist) / dist : 0.0;
+      }
       ++k;
     });
   }
@@ -256,8 +278,9 @@ void IsphSolver<D>::smooth(std::vector<double>& value) const {
       next[i] = value[i];
       continue;
     }
-    double num = kernel_.w(0.0) * value[i];
-    double den = kernel_.w(0.0);
+    const double w0 = s_.adaptive_smoothing ? kernel_.w_at(0.0, smoothing_[i]) : kernel_.w(0.0);
+    double num = w0 * value[i];
+    double den = w0;
     for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
       num += nbr_w_[k] * value[nbr_[k]];
       den += nbr_w_[k];
@@ -357,7 +380,7 @@ void IsphSolver<D>::update_density_and_surface() {
 #pragma omp parallel for schedule(static) reduction(+ : surface, err_sum, interior) reduction(max : err_max)
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.is_dummy(i)) continue;
-    double rho = p_.mass[i] * w0;
+    double rho = p_.mass[i] * (s_.adaptive_smoothing ? kernel_.w_at(0.0, smoothing_[i]) : w0);
     for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k)
       rho += p_.mass[nbr_[k]] * nbr_w_[k];
     p_.density[i] = rho;  // <rho_bar_i>, Eq. 24 in particle form

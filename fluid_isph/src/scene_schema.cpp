@@ -41,6 +41,11 @@ scene::Key fluid_section_schema() {
                      .at_most(3)
                      .fallback("1.3")
                      .meaning("smoothing length h / dx"));
+  keys.push_back(Key::boolean("adaptive_smoothing")
+                     .fallback("false")
+                     .meaning("each particle's smoothing length follows its volume m / (eps "
+                              "rho), up to twice the lattice's, so that fluid thinned by a bed "
+                              "of solids keeps its neighbours (pairs use the mean h)"));
   keys.push_back(
       Key::number("relaxation")
           .at_least(0)

@@ -124,6 +124,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
                     "must be greater than 0 m for the isph solver");
   }
   s.smoothing_ratio = fluid["smoothing_ratio"].as<double>();
+  s.adaptive_smoothing = fluid["adaptive_smoothing"].as<bool>();
   s.relaxation = fluid["relaxation"].as<double>();
   s.relaxation_time = fluid["relaxation_time"].as<double>();
   if (scene.root()["time"] && scene.root()["time"]["dt"])

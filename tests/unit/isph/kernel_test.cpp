@@ -57,3 +57,26 @@ TEST(Kernel, QuinticSpline2D) {
 TEST(Kernel, QuinticSpline3D) {
   check_kernel<3>(KernelType::QuinticSpline);
 }
+
+// A kernel evaluated at another smoothing length (adaptive_smoothing) is that length's kernel.
+template <int D>
+void expect_rescaled_kernel(cosim::isph::KernelType type) {
+  const cosim::isph::Kernel<D> base(type, 1.3e-3);
+  for (double h : {1.3e-3, 1.9e-3, 2.6e-3}) {
+    const cosim::isph::Kernel<D> own(type, h);
+    for (double q = 0.0; q < 3.2; q += 0.05) {
+      const double r = q * h;
+      EXPECT_NEAR(base.w_at(r, h), own.w(r), 1e-12 * own.w(0.0)) << "h = " << h << ", q = " << q;
+      EXPECT_NEAR(base.dw_dr_at(r, h), own.dw_dr(r), 1e-12 * own.w(0.0) / h)
+          << "h = " << h << ", q = " << q;
+    }
+  }
+}
+
+TEST(Kernel, AnotherSmoothingLengthIsThatLengthsKernel) {
+  for (auto type : {cosim::isph::KernelType::WendlandC2, cosim::isph::KernelType::CubicSpline,
+                    cosim::isph::KernelType::QuinticSpline}) {
+    expect_rescaled_kernel<2>(type);
+    expect_rescaled_kernel<3>(type);
+  }
+}

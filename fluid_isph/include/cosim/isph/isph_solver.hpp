@@ -67,7 +67,10 @@ struct IsphSettings {
   KernelType kernel = KernelType::WendlandC2;
   double spacing = 0.0;          // dx, m
   double smoothing_ratio = 1.3;  // h / dx
-  double relaxation = 0.2;       // alpha of Eq. 20
+  // true: each particle's h follows its volume, h_i = h (V_i / V_lattice)^(1/D) within [h, 2 h],
+  // pairs use the mean; false: one h for all.
+  bool adaptive_smoothing = false;
+  double relaxation = 0.2;  // alpha of Eq. 20
   // s, the scene's time.dt: alpha applies down to half of it; a step that stability limits
   // cut shorter uses alpha 2 dt / relaxation_step, so the relaxation's velocity alpha delta h /
   // dt stops growing as the step shrinks. 0: alpha at every step.
@@ -197,6 +200,7 @@ class IsphSolver {
   std::vector<Vec<D>> start_position_;  // fluid positions at the start of the step (boxes only)
   std::vector<double> eddy_viscosity_;
   std::vector<double> kernel_density_;  // density that sets each particle's volume in the sums
+  std::vector<double> smoothing_;       // m, h of each particle (adaptive_smoothing)
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   IsphStepStats stats_;

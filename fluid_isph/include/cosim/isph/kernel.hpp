@@ -57,6 +57,16 @@ class Kernel {
     return 0.0;
   }
 
+  // W and dW/dr for another smoothing length h (the shape scaled by h / h()).
+  double w_at(double r, double h) const {
+    const double s = h_ / h;
+    return (D == 2 ? s * s : s * s * s) * w(r * s);
+  }
+  double dw_dr_at(double r, double h) const {
+    const double s = h_ / h;
+    return (D == 2 ? s * s * s : s * s * s * s) * dw_dr(r * s);
+  }
+
   // dW/dr (<= 0); the gradient is dw_dr(r) * r_vec / r.
   double dw_dr(double r) const {
     const double q = r / h_;
