@@ -368,15 +368,15 @@ void DemSolver<D>::compute_forces(double h) {
         }
       }
       wall_index = walls_.planes.size();
-      for (const auto& box : walls_.boxes) {
-        if (p_.fixed[i]) break;  // a fixed particle is pushed by no wall
+      const std::size_t boxes = p_.fixed[i] ? 0 : walls_.boxes.size();  // no wall pushes it
+      for (std::size_t b = 0; b < boxes; ++b, ++wall_index) {
+        const auto& box = walls_.boxes[b];
         if (box.moving()) ++moving_wall_calls;
         if (box.touch(xi_pos, ri, t, c, skin)) {
           wall(c);
         } else {
           history_.wall(i, wall_index) = ContactMemory<D>{};
         }
-        ++wall_index;
       }
     }
     p_.force[i] = f;

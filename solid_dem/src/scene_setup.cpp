@@ -247,10 +247,7 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
         throw DemError(scene.location(region, key) +
                        "fixed particles do not move: remove velocity and velocity_jitter");
       }
-      for (std::size_t i = first; i < particles.size(); ++i) {
-        particles.fixed[i] = 1;
-        particles.velocity[i].setZero();
-      }
+      for (std::size_t i = first; i < particles.size(); ++i) particles.fixed[i] = 1;
     } else {
       jitter_velocities<D>(region, particles, first);
     }
