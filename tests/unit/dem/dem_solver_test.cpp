@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <filesystem>
 #include <random>
 
@@ -41,6 +43,20 @@ DemSolver<D> cloud(std::size_t n, double friction, double rolling = 0.0) {
   s.contact = glass(friction);
   s.contact->rolling_friction = rolling;
   return DemSolver<D>(s, std::move(p), {});
+}
+
+// Beads poured into a tank under gravity from the cloud's lattice: pairs, walls, friction and
+// rolling resistance all act.
+template <int D>
+DemSolver<D> poured(std::size_t n) {
+  auto free_cloud = cloud<D>(n, 0.3, 0.05);
+  ParticleStore<D> p = free_cloud.particles();
+  DemSettings<D> s = free_cloud.settings();
+  s.gravity = Vec<D>::Zero();
+  s.gravity(1) = -9.81;
+  WallSet<D> walls;
+  walls.add_tank(Vec<D>::Constant(-0.0015), Vec<D>::Constant(0.06));
+  return DemSolver<D>(s, std::move(p), walls);
 }
 
 template <int D>
@@ -148,6 +164,35 @@ TEST(DemSolver, ContactHistoryIsKeptByPartnerId) {
   EXPECT_EQ(solver.springs_of(0)[0].partner, 9u);
   EXPECT_EQ(solver.springs_of(1).size(), 0u);
   EXPECT_GT(solver.springs_of(0)[0].xi.norm(), 0.0);
+}
+
+// One thread takes a fused path through the pairs, two threads a two-pass one: both sum every
+// particle's forces in the same order, so the trajectories agree bit for bit.
+template <int D>
+void expect_same_on_one_and_two_threads() {
+  const int threads = omp_get_max_threads();
+  auto run = [](int count) {
+    omp_set_num_threads(count);
+    auto solver = poured<D>(400);
+    solver.advance(2000 * solver.stable_dt(), 2000);
+    const auto contacts = solver.term_evaluations();
+    EXPECT_GT(contacts.calls("friction"), 0u);
+    return solver.particles();
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(threads);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one.position[i], two.position[i]) << "particle id " << one.id[i];
+    ASSERT_EQ(one.velocity[i], two.velocity[i]) << "particle id " << one.id[i];
+    ASSERT_EQ(one.angular_velocity[i], two.angular_velocity[i]) << "particle id " << one.id[i];
+  }
+}
+
+TEST(DemSolver, SameResultOnOneAndTwoThreads2D) {
+  expect_same_on_one_and_two_threads<2>();
+}
+TEST(DemSolver, SameResultOnOneAndTwoThreads3D) {
+  expect_same_on_one_and_two_threads<3>();
 }
 
 TEST(DemSolver, StateRoundTripIsBitwise) {
