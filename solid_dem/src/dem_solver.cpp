@@ -199,6 +199,16 @@ std::vector<std::string> DemSolver<D>::enabled_terms() const {
 
 template <int D>
 void DemSolver<D>::compute_forces(double h) {
+  if (omp_get_max_threads() == 1) {
+    compute_forces_in_order<true>(h);
+  } else {
+    compute_forces_in_order<false>(h);
+  }
+}
+
+template <int D>
+template <bool fused>
+void DemSolver<D>::compute_forces_in_order(double h) {
   auto t0 = Clock::now();
   const std::size_t n = p_.size();
   const bool contacts = settings_.contact.has_value();
@@ -233,234 +243,186 @@ void DemSolver<D>::compute_forces(double h) {
   const bool rotation = settings_.rotation;
   const double t = time_;
 
-  const bool rolling = contacts && rotation && law.rolling_friction > 0.0;
-  const bool buoyancy = settings_.buoyancy && g_norm > 0.0;
-  std::uint64_t normal_calls = 0, friction_calls = 0, rolling_calls = 0;
-  std::uint64_t buoyancy_calls = 0, moving_wall_calls = 0;
-  // Evaluations counted by the helpers below; inside a parallel loop each iteration counts in
-  // its own and adds it to the loop's reduction.
-  struct Calls {
-    std::uint64_t normal = 0, friction = 0, rolling = 0, buoyancy = 0, moving_wall = 0;
-  };
-  auto add_calls = [](const Calls& c, std::uint64_t& normal, std::uint64_t& friction,
-                      std::uint64_t& rolling, std::uint64_t& buoyant, std::uint64_t& moving) {
-    normal += c.normal;
-    friction += c.friction;
-    rolling += c.rolling;
-    buoyant += c.buoyancy;
-    moving += c.moving_wall;
-  };
-
-  // The force of the pair in list slot k of particle i on i (its torque on i and on the partner
-  // j), or false when the two do not touch.
-  struct PairForce {
-    Vec<D> force;
-    Spin<D> torque_i, torque_j;
-  };
-  auto pair_contact = [&](std::size_t i, std::size_t k, PairForce& out, Calls& calls) {
-    const std::size_t j = list_[k];
-    const Vec<D> d = p_.position[i] - p_.position[j];
-    const double ri = p_.radius[i];
-    const double reach = ri + p_.radius[j];
-    const double dist2 = d.squaredNorm();
-    ContactMemory<D>& slot = history_.pair(k);
-    // Coincident centres have no normal direction (refused at setup).
-    if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
-      slot.touching = false;
-      slot.normal_force = 0.0;
-      return false;
-    }
-    const double dist = std::sqrt(dist2);
-    const Vec<D> nrm = d * (1.0 / dist);
-    const double overlap = reach - dist;
-    // The contact point is the middle of the overlap: the two lever arms add up to the
-    // distance of the centres, so friction conserves angular momentum exactly.
-    const double dent = std::max(0.0, overlap);
-    const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
-    Vec<D> v_rel = vel[i] - vel[j];
-    Spin<D> w_rel = Spin<D>::Zero();
-    if (rotation) {
-      v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
-      w_rel = spin[i] - spin[j];
-    }
-    ContactMemory<D>* spring = nullptr;
-    if (overlap > 0.0 && law.friction > 0.0) {
-      if (!slot.touching) slot = {Vec<D>::Zero(), true};
-      spring = &slot;
-    } else {
-      slot.touching = false;
-    }
-    const auto r =
-        contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k], v_rel, arm_i,
-                         w_rel, ri * p_.radius[j] / reach, spring, h, verlet_h, slot.normal_force);
-    slot.normal_force = r.normal;
-    ++calls.normal;
-    if (spring != nullptr) ++calls.friction;
-    if (rolling) ++calls.rolling;
-    out.force = r.force;
-    out.torque_i = r.torque;
-    // The partner: the moment of the negated tangential force about its own centre (lever
-    // arm_j along +n), with the opposite rolling torque.
-    out.torque_j =
-        rotation ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling) : Spin<D>::Zero();
-    return true;
-  };
-  // Gravity and buoyancy on particle i.
-  auto body_force = [&](std::size_t i, Calls& calls) {
-    Vec<D> f = p_.mass[i] * g;
-    if (buoyancy) {
-      ++calls.buoyancy;
-      const Vec<D> up = -g / g_norm;
-      const double depth =
-          settings_.buoyancy->surface_height - (p_.position[i].dot(up) - p_.radius[i]);
-      f -= settings_.buoyancy->fluid_density * immersed_volume(p_.radius[i], depth) * g;
-    }
-    return f;
-  };
-  // Adds the wall contacts of particle i to f and torque.
-  auto add_wall_contacts = [&](std::size_t i, Vec<D>& f, Spin<D>& torque, Calls& calls) {
-    const Vec<D> xi_pos = p_.position[i];
-    const double ri = p_.radius[i];
-    std::size_t wall_index = 0;
-    auto wall = [&](const WallContact<D>& c) {
-      const double arm = ri - 0.5 * std::max(0.0, c.overlap);
-      Vec<D> v_rel = vel[i] - c.wall_velocity;
-      Spin<D> w_rel = Spin<D>::Zero();
-      if (rotation) {
-        v_rel -= spin_cross<D>(arm * spin[i], c.normal);
-        w_rel = spin[i];
-      }
-      ContactMemory<D>& slot = history_.wall(i, wall_index);
-      ContactMemory<D>* spring = nullptr;
-      if (c.overlap > 0.0 && law.friction > 0.0) {
-        if (!slot.touching) slot = {Vec<D>::Zero(), true};
-        spring = &slot;
-      } else {
-        slot.touching = false;
-      }
-      const auto r =
-          contact_force<D>(law, damping, rotation, c.normal, c.overlap, std::sqrt(p_.mass[i]),
-                           v_rel, arm, w_rel, ri, spring, h, verlet_h, slot.normal_force);
-      slot.normal_force = r.normal;
-      ++calls.normal;
-      if (spring != nullptr) ++calls.friction;
-      if (rolling) ++calls.rolling;
-      f += r.force;
-      torque += r.torque;
-    };
-    WallContact<D> c;
-    // Only the planes that were near at the last list build can be within reach (none for a
-    // fixed particle: it does not move, so a wall cannot push it).
-    for (std::uint64_t near = near_planes_[i]; near != 0; near &= near - 1) {
-      wall_index = static_cast<std::size_t>(std::countr_zero(near));
-      if (walls_.planes[wall_index].touch(xi_pos, ri, c, skin)) {
-        wall(c);
-      } else {
-        history_.wall(i, wall_index) = ContactMemory<D>{};
-      }
-    }
-    wall_index = walls_.planes.size();
-    const std::size_t boxes = p_.fixed[i] ? 0 : walls_.boxes.size();  // no wall pushes it
-    for (std::size_t b = 0; b < boxes; ++b, ++wall_index) {
-      const auto& box = walls_.boxes[b];
-      if (box.moving()) ++calls.moving_wall;
-      if (box.touch(xi_pos, ri, t, c, skin)) {
-        wall(c);
-      } else {
-        history_.wall(i, wall_index) = ContactMemory<D>{};
-      }
-    }
-  };
-
-  // Every particle's force is summed in one order, whatever the thread count: its body force,
-  // minus the pairs in which it is the partner in increasing order of the owner, plus the sum
-  // of its own pairs, plus its walls. So the result depends neither on the thread count nor on
-  // when the list was built (restarts stay bitwise).
-  if (!contacts) {
-#pragma omp parallel for schedule(static) reduction(+ : buoyancy_calls)
+  // Every particle sums its contact forces in one order: the pairs in which it is the partner,
+  // in increasing order of the owner, then its own pairs; then gravity (and buoyancy) plus that
+  // sum, then its walls. So the result depends neither on the thread count nor on when the list
+  // was built. Pass 1: each pair once, by its owner (the lower index), which keeps the
+  // tangential spring. On one thread it adds the partner's side straight into the partner's
+  // sum, which by then holds the pairs of all lower owners; on more it leaves it at the pair's
+  // reverse place, and pass 2 sums those. Pass 2 adds the body force and the walls.
+  if constexpr (fused) {
     for (std::size_t i = 0; i < n; ++i) {
-      Calls calls;
-      p_.force[i] = body_force(i, calls);
-      p_.torque[i] = Spin<D>::Zero();
-      buoyancy_calls += calls.buoyancy;
+      p_.force[i].setZero();
+      p_.torque[i].setZero();
     }
-  } else if (omp_get_max_threads() == 1) {
-    // One thread: each pair once, in increasing order of the owner, adding the partner's side
-    // straight into the partner's sum, which by then holds its body force and the pairs of all
-    // lower owners.
-    Calls calls;
-    for (std::size_t i = 0; i < n; ++i) {
-      p_.force[i] = body_force(i, calls);
-      p_.torque[i] = Spin<D>::Zero();
-    }
-    PairForce r;
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec<D> own_force = Vec<D>::Zero();
-      Spin<D> own_torque = Spin<D>::Zero();
-      for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
-        if (!pair_contact(i, k, r, calls)) continue;
-        own_force += r.force;
-        own_torque += r.torque_i;
-        const std::size_t j = list_[k];
-        p_.force[j] -= r.force;
-        p_.torque[j] += r.torque_j;
-      }
-      p_.force[i] += own_force;
-      p_.torque[i] += own_torque;
-      add_wall_contacts(i, p_.force[i], p_.torque[i], calls);
-    }
-    add_calls(calls, normal_calls, friction_calls, rolling_calls, buoyancy_calls,
-              moving_wall_calls);
-  } else {
-    // Threads: pass 1 evaluates each pair once, by its owner (the lower index), which keeps the
-    // tangential spring, sums its own side and leaves the partner's side at the pair's reverse
-    // place; pass 2 sums, for every particle, the places where it is the partner.
-    const std::size_t pairs = list_.size();
+  }
+  const std::size_t pairs = list_.size();
+  if constexpr (!fused) {
     pair_force_.resize(pairs);
     pair_torque_j_.resize(pairs);
     pair_active_.resize(pairs);
     own_force_.resize(n);
     own_torque_.resize(n);
+  }
+  const bool rolling = contacts && rotation && law.rolling_friction > 0.0;
+  std::uint64_t normal_calls = 0, friction_calls = 0, rolling_calls = 0;
 #pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec<D> own_force = Vec<D>::Zero();
-      Spin<D> own_torque = Spin<D>::Zero();
-      PairForce r;
-      Calls calls;
-      for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
-        const std::size_t back = slot_reverse_[k];
-        pair_active_[back] = pair_contact(i, k, r, calls);
-        if (!pair_active_[back]) continue;
-        own_force += r.force;
-        own_torque += r.torque_i;
-        pair_force_[back] = r.force;
-        pair_torque_j_[back] = r.torque_j;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!contacts) continue;
+    const Vec<D> xi_pos = p_.position[i];
+    const double ri = p_.radius[i];
+    Vec<D> own_force = Vec<D>::Zero();
+    Spin<D> own_torque = Spin<D>::Zero();
+    for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+      const std::size_t j = list_[k];
+      const Vec<D> d = xi_pos - p_.position[j];
+      const double reach = ri + p_.radius[j];
+      const double dist2 = d.squaredNorm();
+      ContactMemory<D>& slot = history_.pair(k);
+      const std::size_t back = slot_reverse_[k];
+      if constexpr (!fused) pair_active_[back] = 0;
+      // Coincident centres have no normal direction (refused at setup).
+      if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
+        slot.touching = false;
+        slot.normal_force = 0.0;
+        continue;
       }
+      const double dist = std::sqrt(dist2);
+      const Vec<D> nrm = d * (1.0 / dist);
+      const double overlap = reach - dist;
+      // The contact point is the middle of the overlap: the two lever arms add up to the
+      // distance of the centres, so friction conserves angular momentum exactly.
+      const double dent = std::max(0.0, overlap);
+      const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
+      Vec<D> v_rel = vel[i] - vel[j];
+      Spin<D> w_rel = Spin<D>::Zero();
+      if (rotation) {
+        v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
+        w_rel = spin[i] - spin[j];
+      }
+      ContactMemory<D>* spring = nullptr;
+      if (overlap > 0.0 && law.friction > 0.0) {
+        if (!slot.touching) slot = {Vec<D>::Zero(), true};
+        spring = &slot;
+      } else {
+        slot.touching = false;
+      }
+      const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k],
+                                      v_rel, arm_i, w_rel, ri * p_.radius[j] / reach, spring, h,
+                                      verlet_h, slot.normal_force);
+      slot.normal_force = r.normal;
+      ++normal_calls;
+      if (spring != nullptr) ++friction_calls;
+      if (rolling) ++rolling_calls;
+      own_force += r.force;
+      own_torque += r.torque;
+      // The partner: the negated force, and the moment of the negated tangential force about
+      // its own centre (lever arm_j along +n), with the opposite rolling torque.
+      const Spin<D> torque_j =
+          rotation ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling) : Spin<D>::Zero();
+      if constexpr (fused) {
+        p_.force[j] -= r.force;
+        p_.torque[j] += torque_j;
+      } else {
+        pair_force_[back] = r.force;
+        pair_torque_j_[back] = torque_j;
+        pair_active_[back] = 1;
+      }
+    }
+    if constexpr (fused) {
+      p_.force[i] += own_force;
+      p_.torque[i] += own_torque;
+    } else {
       own_force_[i] = own_force;
       own_torque_[i] = own_torque;
-      normal_calls += calls.normal;
-      friction_calls += calls.friction;
-      rolling_calls += calls.rolling;
     }
+  }
+
+  const bool buoyancy = settings_.buoyancy && g_norm > 0.0;
+  std::uint64_t buoyancy_calls = 0, moving_wall_calls = 0;
 #pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls, \
                                                         buoyancy_calls, moving_wall_calls)
-    for (std::size_t i = 0; i < n; ++i) {
-      Calls calls;
-      Vec<D> f = body_force(i, calls);
-      Spin<D> torque = Spin<D>::Zero();
-      for (std::size_t r = reverse_start_[i]; r < reverse_start_[i + 1]; ++r) {
-        if (!pair_active_[r]) continue;
-        f -= pair_force_[r];
-        torque += pair_torque_j_[r];
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec<D> contact_force_sum = Vec<D>::Zero();
+    Spin<D> torque = Spin<D>::Zero();
+    if (contacts) {
+      if constexpr (fused) {
+        contact_force_sum = p_.force[i];
+        torque = p_.torque[i];
+      } else {
+        for (std::size_t r = reverse_start_[i]; r < reverse_start_[i + 1]; ++r) {
+          if (!pair_active_[r]) continue;
+          contact_force_sum -= pair_force_[r];
+          torque += pair_torque_j_[r];
+        }
+        contact_force_sum += own_force_[i];
+        torque += own_torque_[i];
       }
-      f += own_force_[i];
-      torque += own_torque_[i];
-      add_wall_contacts(i, f, torque, calls);
-      p_.force[i] = f;
-      p_.torque[i] = torque;
-      add_calls(calls, normal_calls, friction_calls, rolling_calls, buoyancy_calls,
-                moving_wall_calls);
     }
+    Vec<D> f = p_.mass[i] * g;
+    if (buoyancy) {
+      ++buoyancy_calls;
+      const Vec<D> up = -g / g_norm;
+      const double depth =
+          settings_.buoyancy->surface_height - (p_.position[i].dot(up) - p_.radius[i]);
+      f -= settings_.buoyancy->fluid_density * immersed_volume(p_.radius[i], depth) * g;
+    }
+    f += contact_force_sum;
+    if (contacts) {
+      const Vec<D> xi_pos = p_.position[i];
+      const double ri = p_.radius[i];
+      std::size_t wall_index = 0;
+      auto wall = [&](const WallContact<D>& c) {
+        const double arm = ri - 0.5 * std::max(0.0, c.overlap);
+        Vec<D> v_rel = vel[i] - c.wall_velocity;
+        Spin<D> w_rel = Spin<D>::Zero();
+        if (rotation) {
+          v_rel -= spin_cross<D>(arm * spin[i], c.normal);
+          w_rel = spin[i];
+        }
+        ContactMemory<D>& slot = history_.wall(i, wall_index);
+        ContactMemory<D>* spring = nullptr;
+        if (c.overlap > 0.0 && law.friction > 0.0) {
+          if (!slot.touching) slot = {Vec<D>::Zero(), true};
+          spring = &slot;
+        } else {
+          slot.touching = false;
+        }
+        const auto r =
+            contact_force<D>(law, damping, rotation, c.normal, c.overlap, std::sqrt(p_.mass[i]),
+                             v_rel, arm, w_rel, ri, spring, h, verlet_h, slot.normal_force);
+        slot.normal_force = r.normal;
+        ++normal_calls;
+        if (spring != nullptr) ++friction_calls;
+        if (rolling) ++rolling_calls;
+        f += r.force;
+        torque += r.torque;
+      };
+      WallContact<D> c;
+      // Only the planes that were near at the last list build can be within reach (none for a
+      // fixed particle: it does not move, so a wall cannot push it).
+      for (std::uint64_t near = near_planes_[i]; near != 0; near &= near - 1) {
+        wall_index = static_cast<std::size_t>(std::countr_zero(near));
+        if (walls_.planes[wall_index].touch(xi_pos, ri, c, skin)) {
+          wall(c);
+        } else {
+          history_.wall(i, wall_index) = ContactMemory<D>{};
+        }
+      }
+      wall_index = walls_.planes.size();
+      const std::size_t boxes = p_.fixed[i] ? 0 : walls_.boxes.size();  // no wall pushes it
+      for (std::size_t b = 0; b < boxes; ++b, ++wall_index) {
+        const auto& box = walls_.boxes[b];
+        if (box.moving()) ++moving_wall_calls;
+        if (box.touch(xi_pos, ri, t, c, skin)) {
+          wall(c);
+        } else {
+          history_.wall(i, wall_index) = ContactMemory<D>{};
+        }
+      }
+    }
+    p_.force[i] = f;
+    p_.torque[i] = torque;
   }
   terms_.count("normal_contact", normal_calls);
   terms_.count("friction", friction_calls);

@@ -166,10 +166,11 @@ TEST(DemSolver, ContactHistoryIsKeptByPartnerId) {
   EXPECT_GT(solver.springs_of(0)[0].xi.norm(), 0.0);
 }
 
-// One thread takes a fused path through the pairs, two threads a two-pass one: both sum every
-// particle's forces in the same order, so the trajectories agree bit for bit.
+// Each thread sums a block of particles, and pairs that cross blocks take a detour through the
+// partner's reverse places: every particle's forces are still summed in one order, so the
+// trajectories agree bit for bit whatever the thread count.
 template <int D>
-void expect_same_on_one_and_two_threads() {
+void expect_same_on_any_thread_count() {
   const int threads = omp_get_max_threads();
   auto run = [](int count) {
     omp_set_num_threads(count);
@@ -179,20 +180,26 @@ void expect_same_on_one_and_two_threads() {
     EXPECT_GT(contacts.calls("friction"), 0u);
     return solver.particles();
   };
-  const auto one = run(1), two = run(2);
-  omp_set_num_threads(threads);
-  for (std::size_t i = 0; i < one.size(); ++i) {
-    ASSERT_EQ(one.position[i], two.position[i]) << "particle id " << one.id[i];
-    ASSERT_EQ(one.velocity[i], two.velocity[i]) << "particle id " << one.id[i];
-    ASSERT_EQ(one.angular_velocity[i], two.angular_velocity[i]) << "particle id " << one.id[i];
+  const auto one = run(1);
+  for (int count : {2, 3}) {
+    const auto more = run(count);
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      ASSERT_EQ(one.position[i], more.position[i])
+          << count << " threads, particle id " << one.id[i];
+      ASSERT_EQ(one.velocity[i], more.velocity[i])
+          << count << " threads, particle id " << one.id[i];
+      ASSERT_EQ(one.angular_velocity[i], more.angular_velocity[i])
+          << count << " threads, particle id " << one.id[i];
+    }
   }
+  omp_set_num_threads(threads);
 }
 
-TEST(DemSolver, SameResultOnOneAndTwoThreads2D) {
-  expect_same_on_one_and_two_threads<2>();
+TEST(DemSolver, SameResultOnAnyThreadCount2D) {
+  expect_same_on_any_thread_count<2>();
 }
-TEST(DemSolver, SameResultOnOneAndTwoThreads3D) {
-  expect_same_on_one_and_two_threads<3>();
+TEST(DemSolver, SameResultOnAnyThreadCount3D) {
+  expect_same_on_any_thread_count<3>();
 }
 
 TEST(DemSolver, StateRoundTripIsBitwise) {

@@ -106,6 +106,10 @@ class DemSolver {
 
  private:
   void compute_forces(double h);
+  // fused: one thread, whose pass over the pairs adds each partner's side straight into the
+  // partner's force (see the .cpp); else two passes.
+  template <bool fused>
+  void compute_forces_in_order(double h);
   void update_neighbour_list(double onset_skin);
   // Returns whether every position, velocity and spin is finite (checked in the same pass).
   bool kick(double h);
