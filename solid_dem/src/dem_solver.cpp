@@ -199,16 +199,6 @@ std::vector<std::string> DemSolver<D>::enabled_terms() const {
 
 template <int D>
 void DemSolver<D>::compute_forces(double h) {
-  if (omp_get_max_threads() == 1) {
-    compute_forces_in_order<true>(h);
-  } else {
-    compute_forces_in_order<false>(h);
-  }
-}
-
-template <int D>
-template <bool fused>
-void DemSolver<D>::compute_forces_in_order(double h) {
   auto t0 = Clock::now();
   const std::size_t n = p_.size();
   const bool contacts = settings_.contact.has_value();
@@ -246,95 +236,131 @@ void DemSolver<D>::compute_forces_in_order(double h) {
   // Every particle sums its contact forces in one order: the pairs in which it is the partner,
   // in increasing order of the owner, then its own pairs; then gravity (and buoyancy) plus that
   // sum, then its walls. So the result depends neither on the thread count nor on when the list
-  // was built. Pass 1: each pair once, by its owner (the lower index), which keeps the
-  // tangential spring. On one thread it adds the partner's side straight into the partner's
-  // sum, which by then holds the pairs of all lower owners; on more it leaves it at the pair's
-  // reverse place, and pass 2 sums those. Pass 2 adds the body force and the walls.
-  if constexpr (fused) {
+  // was built. Pass 1 evaluates each pair once, by its owner (the lower index), which keeps
+  // the tangential spring. Each thread owns a contiguous block of particles. A pair whose
+  // partner lies in a later block (the tail of the owner's sorted list) is evaluated first and
+  // leaves both sides at the partner's reverse place; after a barrier each thread starts its
+  // particles' sums from those places, then goes through its owners in increasing order,
+  // adding each in-block pair's partner side straight into the partner's sum (which by then
+  // holds the pairs of all lower owners). One thread is one block with no such pairs. Pass 2
+  // adds the body force and the walls.
+  const std::size_t pairs = list_.size();
+  pair_force_.resize(pairs);
+  pair_torque_i_.resize(pairs);
+  pair_torque_j_.resize(pairs);
+  pair_active_.resize(pairs);
+  cross_start_.resize(n);
+  const bool rolling = contacts && rotation && law.rolling_friction > 0.0;
+  std::uint64_t normal_calls = 0, friction_calls = 0, rolling_calls = 0;
+  if (!contacts) {
     for (std::size_t i = 0; i < n; ++i) {
       p_.force[i].setZero();
       p_.torque[i].setZero();
     }
   }
-  const std::size_t pairs = list_.size();
-  if constexpr (!fused) {
-    pair_force_.resize(pairs);
-    pair_torque_j_.resize(pairs);
-    pair_active_.resize(pairs);
-    own_force_.resize(n);
-    own_torque_.resize(n);
-  }
-  const bool rolling = contacts && rotation && law.rolling_friction > 0.0;
-  std::uint64_t normal_calls = 0, friction_calls = 0, rolling_calls = 0;
-#pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!contacts) continue;
-    const Vec<D> xi_pos = p_.position[i];
-    const double ri = p_.radius[i];
-    Vec<D> own_force = Vec<D>::Zero();
-    Spin<D> own_torque = Spin<D>::Zero();
-    for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
-      const std::size_t j = list_[k];
-      const Vec<D> d = xi_pos - p_.position[j];
-      const double reach = ri + p_.radius[j];
-      const double dist2 = d.squaredNorm();
-      ContactMemory<D>& slot = history_.pair(k);
-      const std::size_t back = slot_reverse_[k];
-      if constexpr (!fused) pair_active_[back] = 0;
-      // Coincident centres have no normal direction (refused at setup).
-      if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
-        slot.touching = false;
-        slot.normal_force = 0.0;
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      const Vec<D> nrm = d * (1.0 / dist);
-      const double overlap = reach - dist;
-      // The contact point is the middle of the overlap: the two lever arms add up to the
-      // distance of the centres, so friction conserves angular momentum exactly.
-      const double dent = std::max(0.0, overlap);
-      const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
-      Vec<D> v_rel = vel[i] - vel[j];
-      Spin<D> w_rel = Spin<D>::Zero();
-      if (rotation) {
-        v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
-        w_rel = spin[i] - spin[j];
-      }
-      ContactMemory<D>* spring = nullptr;
-      if (overlap > 0.0 && law.friction > 0.0) {
-        if (!slot.touching) slot = {Vec<D>::Zero(), true};
-        spring = &slot;
-      } else {
-        slot.touching = false;
-      }
-      const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k],
-                                      v_rel, arm_i, w_rel, ri * p_.radius[j] / reach, spring, h,
-                                      verlet_h, slot.normal_force);
-      slot.normal_force = r.normal;
-      ++normal_calls;
-      if (spring != nullptr) ++friction_calls;
-      if (rolling) ++rolling_calls;
-      own_force += r.force;
-      own_torque += r.torque;
-      // The partner: the negated force, and the moment of the negated tangential force about
-      // its own centre (lever arm_j along +n), with the opposite rolling torque.
-      const Spin<D> torque_j =
-          rotation ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling) : Spin<D>::Zero();
-      if constexpr (fused) {
-        p_.force[j] -= r.force;
-        p_.torque[j] += torque_j;
-      } else {
-        pair_force_[back] = r.force;
-        pair_torque_j_[back] = torque_j;
-        pair_active_[back] = 1;
-      }
+#pragma omp parallel reduction(+ : normal_calls, friction_calls, rolling_calls) if (contacts)
+  if (contacts) {
+    const auto blocks = static_cast<std::size_t>(omp_get_num_threads());
+    const auto block = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = n * block / blocks, hi = n * (block + 1) / blocks;
+    for (std::size_t i = lo; i < hi; ++i) {
+      cross_start_[i] = static_cast<std::size_t>(
+          std::lower_bound(list_.begin() + static_cast<long>(list_start_[i]),
+                           list_.begin() + static_cast<long>(list_start_[i + 1]), hi) -
+          list_.begin());
     }
-    if constexpr (fused) {
-      p_.force[i] += own_force;
-      p_.torque[i] += own_torque;
-    } else {
-      own_force_[i] = own_force;
-      own_torque_[i] = own_torque;
+    for (int phase = 0; phase < 2; ++phase) {  // 0: pairs into later blocks, 1: the rest
+      const bool cross = phase == 0;
+      if (!cross) {
+#pragma omp barrier
+        for (std::size_t j = lo; j < hi; ++j) {
+          Vec<D> f = Vec<D>::Zero();
+          Spin<D> torque = Spin<D>::Zero();
+          for (std::size_t place = reverse_start_[j];
+               place < reverse_start_[j + 1] && reverse_owner_[place] < lo; ++place) {
+            if (!pair_active_[place]) continue;
+            f -= pair_force_[place];
+            torque += pair_torque_j_[place];
+          }
+          p_.force[j] = f;
+          p_.torque[j] = torque;
+        }
+      }
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec<D> xi_pos = p_.position[i];
+        const double ri = p_.radius[i];
+        Vec<D> own_force = Vec<D>::Zero();
+        Spin<D> own_torque = Spin<D>::Zero();
+        const std::size_t k_begin = cross ? cross_start_[i] : list_start_[i];
+        const std::size_t k_end = cross ? list_start_[i + 1] : cross_start_[i];
+        for (std::size_t k = k_begin; k < k_end; ++k) {
+          const std::size_t j = list_[k];
+          const Vec<D> d = xi_pos - p_.position[j];
+          const double reach = ri + p_.radius[j];
+          const double dist2 = d.squaredNorm();
+          ContactMemory<D>& slot = history_.pair(k);
+          const std::size_t back = slot_reverse_[k];
+          if (cross) pair_active_[back] = 0;
+          // Coincident centres have no normal direction (refused at setup).
+          if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
+            slot.touching = false;
+            slot.normal_force = 0.0;
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          const Vec<D> nrm = d * (1.0 / dist);
+          const double overlap = reach - dist;
+          // The contact point is the middle of the overlap: the two lever arms add up to the
+          // distance of the centres, so friction conserves angular momentum exactly.
+          const double dent = std::max(0.0, overlap);
+          const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
+          Vec<D> v_rel = vel[i] - vel[j];
+          Spin<D> w_rel = Spin<D>::Zero();
+          if (rotation) {
+            v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
+            w_rel = spin[i] - spin[j];
+          }
+          ContactMemory<D>* spring = nullptr;
+          if (overlap > 0.0 && law.friction > 0.0) {
+            if (!slot.touching) slot = {Vec<D>::Zero(), true};
+            spring = &slot;
+          } else {
+            slot.touching = false;
+          }
+          const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k],
+                                          v_rel, arm_i, w_rel, ri * p_.radius[j] / reach, spring, h,
+                                          verlet_h, slot.normal_force);
+          slot.normal_force = r.normal;
+          ++normal_calls;
+          if (spring != nullptr) ++friction_calls;
+          if (rolling) ++rolling_calls;
+          // The partner: the negated force, and the moment of the negated tangential force
+          // about its own centre (lever arm_j along +n), with the opposite rolling torque.
+          const Spin<D> torque_j = rotation
+                                       ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling)
+                                       : Spin<D>::Zero();
+          if (cross) {
+            pair_force_[back] = r.force;
+            pair_torque_i_[back] = r.torque;
+            pair_torque_j_[back] = torque_j;
+            pair_active_[back] = 1;
+          } else {
+            own_force += r.force;
+            own_torque += r.torque;
+            p_.force[j] -= r.force;
+            p_.torque[j] += torque_j;
+          }
+        }
+        if (cross) continue;
+        for (std::size_t k = cross_start_[i]; k < list_start_[i + 1]; ++k) {
+          const std::size_t back = slot_reverse_[k];
+          if (!pair_active_[back]) continue;
+          own_force += pair_force_[back];
+          own_torque += pair_torque_i_[back];
+        }
+        p_.force[i] += own_force;
+        p_.torque[i] += own_torque;
+      }
     }
   }
 
@@ -343,22 +369,8 @@ void DemSolver<D>::compute_forces_in_order(double h) {
 #pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls, \
                                                         buoyancy_calls, moving_wall_calls)
   for (std::size_t i = 0; i < n; ++i) {
-    Vec<D> contact_force_sum = Vec<D>::Zero();
-    Spin<D> torque = Spin<D>::Zero();
-    if (contacts) {
-      if constexpr (fused) {
-        contact_force_sum = p_.force[i];
-        torque = p_.torque[i];
-      } else {
-        for (std::size_t r = reverse_start_[i]; r < reverse_start_[i + 1]; ++r) {
-          if (!pair_active_[r]) continue;
-          contact_force_sum -= pair_force_[r];
-          torque += pair_torque_j_[r];
-        }
-        contact_force_sum += own_force_[i];
-        torque += own_torque_[i];
-      }
-    }
+    const Vec<D> contact_force_sum = p_.force[i];
+    Spin<D> torque = p_.torque[i];
     Vec<D> f = p_.mass[i] * g;
     if (buoyancy) {
       ++buoyancy_calls;
@@ -510,8 +522,15 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
   for (const std::size_t j : list_) ++reverse_start_[j + 1];
   for (std::size_t i = 0; i < n; ++i) reverse_start_[i + 1] += reverse_start_[i];
   slot_reverse_.resize(list_.size());
+  reverse_owner_.resize(list_.size());
   std::vector<std::size_t> fill(reverse_start_.begin(), reverse_start_.end() - 1);
-  for (std::size_t k = 0; k < list_.size(); ++k) slot_reverse_[k] = fill[list_[k]]++;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = list_start_[i]; k < list_start_[i + 1]; ++k) {
+      const std::size_t place = fill[list_[k]]++;
+      slot_reverse_[k] = place;
+      reverse_owner_[place] = i;
+    }
+  }
 }
 
 template <int D>

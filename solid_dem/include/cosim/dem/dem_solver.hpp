@@ -106,10 +106,6 @@ class DemSolver {
 
  private:
   void compute_forces(double h);
-  // fused: one thread, whose pass over the pairs adds each partner's side straight into the
-  // partner's force (see the .cpp); else two passes.
-  template <bool fused>
-  void compute_forces_in_order(double h);
   void update_neighbour_list(double onset_skin);
   // Returns whether every position, velocity and spin is finite (checked in the same pass).
   bool kick(double h);
@@ -129,17 +125,17 @@ class DemSolver {
   CellGrid<D> grid_;
   std::vector<std::size_t> list_start_, list_;  // Verlet half list (CSR): partners j > i
   // The pairs in which a particle is the partner j, grouped by j (CSR, in increasing order of
-  // the owner i), and for each list slot its place there: pass 1 writes the partner's side
-  // there, so that pass 2 reads each particle's partner sides in one contiguous run.
-  std::vector<std::size_t> reverse_start_, slot_reverse_;
-  std::vector<Vec<D>> pair_force_;          // per reverse place: force on i (j gets minus it)
-  std::vector<Spin<D>> pair_torque_j_;      // per reverse place: torque on j
+  // the owner, reverse_owner_), and for each list slot its place there. A pair whose partner
+  // belongs to a later thread's block leaves both sides at that place.
+  std::vector<std::size_t> reverse_start_, slot_reverse_, reverse_owner_;
+  std::vector<std::size_t> cross_start_;    // per particle: its first slot in a later block
+  std::vector<Vec<D>> pair_force_;          // per reverse place: force on the owner
+  std::vector<Spin<D>> pair_torque_i_;      // per reverse place: torque on the owner
+  std::vector<Spin<D>> pair_torque_j_;      // per reverse place: torque on the partner
   std::vector<std::uint8_t> pair_active_;   // per reverse place: in contact this step
   std::vector<double> pair_root_mass_;      // per slot: sqrt(reduced mass), kg^0.5
   std::vector<std::uint64_t> near_planes_;  // per particle: bit w = plane w near
-  std::vector<Vec<D>> own_force_;           // per particle: sum over its own slots
-  std::vector<Spin<D>> own_torque_;
-  std::vector<Vec<D>> list_reference_;  // positions when it was built
+  std::vector<Vec<D>> list_reference_;      // positions when it was built
   double list_skin_ = 0.0;
   ContactHistory<D> history_;
   std::vector<double> inverse_mass_, inverse_inertia_;  // 1/kg, 1/(kg m^2): masses are fixed
