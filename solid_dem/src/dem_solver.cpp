@@ -258,11 +258,22 @@ void DemSolver<D>::compute_forces(double h) {
       p_.torque[i].setZero();
     }
   }
+  // The blocks' borders move towards equal times (the lowest thread also evaluates the pairs
+  // into later blocks); the result does not depend on where they lie.
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (block_bounds_.size() != threads + 1 || block_bounds_.back() != n) {
+    block_bounds_.resize(threads + 1);
+    for (std::size_t b = 0; b <= threads; ++b) block_bounds_[b] = n * b / threads;
+  }
+  block_seconds_.assign(threads, 0.0);
 #pragma omp parallel reduction(+ : normal_calls, friction_calls, rolling_calls) if (contacts)
   if (contacts) {
+    const auto start = Clock::now();
     const auto blocks = static_cast<std::size_t>(omp_get_num_threads());
     const auto block = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t lo = n * block / blocks, hi = n * (block + 1) / blocks;
+    const bool balanced = blocks == threads;
+    const std::size_t lo = balanced ? block_bounds_[block] : n * block / blocks;
+    const std::size_t hi = balanced ? block_bounds_[block + 1] : n * (block + 1) / blocks;
     for (std::size_t i = lo; i < hi; ++i) {
       cross_start_[i] = static_cast<std::size_t>(
           std::lower_bound(list_.begin() + static_cast<long>(list_start_[i]),
@@ -360,6 +371,18 @@ void DemSolver<D>::compute_forces(double h) {
         }
         p_.force[i] += own_force;
         p_.torque[i] += own_torque;
+      }
+    }
+    if (balanced) block_seconds_[block] = since(start);
+  }
+  if (contacts && threads > 1) {
+    const std::size_t step = std::max<std::size_t>(1, n / 1000);
+    for (std::size_t b = 1; b < threads; ++b) {
+      const double below = block_seconds_[b - 1], above = block_seconds_[b];
+      if (below > 1.02 * above && block_bounds_[b] > block_bounds_[b - 1] + step) {
+        block_bounds_[b] -= step;
+      } else if (above > 1.02 * below && block_bounds_[b] + step < block_bounds_[b + 1]) {
+        block_bounds_[b] += step;
       }
     }
   }

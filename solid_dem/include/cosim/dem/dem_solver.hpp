@@ -128,7 +128,11 @@ class DemSolver {
   // the owner, reverse_owner_), and for each list slot its place there. A pair whose partner
   // belongs to a later thread's block leaves both sides at that place.
   std::vector<std::size_t> reverse_start_, slot_reverse_, reverse_owner_;
-  std::vector<std::size_t> cross_start_;    // per particle: its first slot in a later block
+  std::vector<std::size_t> cross_start_;  // per particle: its first slot in a later block
+  // Particle index where each thread's block starts (and n), moved each step towards equal
+  // times of the blocks (block_seconds_, s): a scratch that does not change any result.
+  std::vector<std::size_t> block_bounds_;
+  std::vector<double> block_seconds_;
   std::vector<Vec<D>> pair_force_;          // per reverse place: force on the owner
   std::vector<Spin<D>> pair_torque_i_;      // per reverse place: torque on the owner
   std::vector<Spin<D>> pair_torque_j_;      // per reverse place: torque on the partner
