@@ -270,6 +270,11 @@ void IsphSolver<D>::update_porosity() {
 }
 
 template <int D>
+double IsphSolver<D>::self_weight(std::size_t i) const {
+  return s_.adaptive_smoothing ? kernel_.w_at(0.0, smoothing_[i]) : kernel_.w(0.0);
+}
+
+template <int D>
 void IsphSolver<D>::smooth(std::vector<double>& value) const {
   std::vector<double> next(value.size());
 #pragma omp parallel for schedule(static)
@@ -278,7 +283,7 @@ void IsphSolver<D>::smooth(std::vector<double>& value) const {
       next[i] = value[i];
       continue;
     }
-    const double w0 = s_.adaptive_smoothing ? kernel_.w_at(0.0, smoothing_[i]) : kernel_.w(0.0);
+    const double w0 = self_weight(i);
     double num = w0 * value[i];
     double den = w0;
     for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
@@ -369,7 +374,6 @@ const SolidExchange<D>& IsphSolver<D>::refresh_exchange() {
 
 template <int D>
 void IsphSolver<D>::update_density_and_surface() {
-  const double w0 = kernel_.w(0.0);
   kernel_density_.resize(p_.size());
   for (std::size_t i = p_.fluid_count; i < p_.size(); ++i) {
     kernel_density_[i] = p_.porosity[i] * s_.density;  // boundary: reference
@@ -380,7 +384,7 @@ void IsphSolver<D>::update_density_and_surface() {
 #pragma omp parallel for schedule(static) reduction(+ : surface, err_sum, interior) reduction(max : err_max)
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.is_dummy(i)) continue;
-    double rho = p_.mass[i] * (s_.adaptive_smoothing ? kernel_.w_at(0.0, smoothing_[i]) : w0);
+    double rho = p_.mass[i] * self_weight(i);
     for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k)
       rho += p_.mass[nbr_[k]] * nbr_w_[k];
     p_.density[i] = rho;  // <rho_bar_i>, Eq. 24 in particle form

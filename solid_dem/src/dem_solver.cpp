@@ -257,132 +257,133 @@ void DemSolver<D>::compute_forces(double h) {
       p_.force[i].setZero();
       p_.torque[i].setZero();
     }
-  }
-  // The blocks' borders move towards equal times (the lowest thread also evaluates the pairs
-  // into later blocks); the result does not depend on where they lie.
-  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
-  if (block_bounds_.size() != threads + 1 || block_bounds_.back() != n) {
-    block_bounds_.resize(threads + 1);
-    for (std::size_t b = 0; b <= threads; ++b) block_bounds_[b] = n * b / threads;
-  }
-  block_seconds_.assign(threads, 0.0);
-#pragma omp parallel reduction(+ : normal_calls, friction_calls, rolling_calls) if (contacts)
-  if (contacts) {
-    const auto start = Clock::now();
-    const auto blocks = static_cast<std::size_t>(omp_get_num_threads());
-    const auto block = static_cast<std::size_t>(omp_get_thread_num());
-    const bool balanced = blocks == threads;
-    const std::size_t lo = balanced ? block_bounds_[block] : n * block / blocks;
-    const std::size_t hi = balanced ? block_bounds_[block + 1] : n * (block + 1) / blocks;
-    for (std::size_t i = lo; i < hi; ++i) {
-      cross_start_[i] = static_cast<std::size_t>(
-          std::lower_bound(list_.begin() + static_cast<long>(list_start_[i]),
-                           list_.begin() + static_cast<long>(list_start_[i + 1]), hi) -
-          list_.begin());
+  } else {
+    // The blocks' borders move towards equal times (the lowest thread also evaluates the pairs
+    // into later blocks); the result does not depend on where they lie.
+    const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+    if (block_bounds_.size() != threads + 1 || block_bounds_.back() != n) {
+      block_bounds_.resize(threads + 1);
+      for (std::size_t b = 0; b <= threads; ++b) block_bounds_[b] = n * b / threads;
     }
-    for (int phase = 0; phase < 2; ++phase) {  // 0: pairs into later blocks, 1: the rest
-      const bool cross = phase == 0;
-      if (!cross) {
-#pragma omp barrier
-        for (std::size_t j = lo; j < hi; ++j) {
-          Vec<D> f = Vec<D>::Zero();
-          Spin<D> torque = Spin<D>::Zero();
-          for (std::size_t place = reverse_start_[j];
-               place < reverse_start_[j + 1] && reverse_owner_[place] < lo; ++place) {
-            if (!pair_active_[place]) continue;
-            f -= pair_force_[place];
-            torque += pair_torque_j_[place];
-          }
-          p_.force[j] = f;
-          p_.torque[j] = torque;
-        }
-      }
+    block_seconds_.assign(threads, 0.0);
+#pragma omp parallel reduction(+ : normal_calls, friction_calls, rolling_calls)
+    {
+      const auto start = Clock::now();
+      const auto blocks = static_cast<std::size_t>(omp_get_num_threads());
+      const auto block = static_cast<std::size_t>(omp_get_thread_num());
+      const bool balanced = blocks == threads;
+      const std::size_t lo = balanced ? block_bounds_[block] : n * block / blocks;
+      const std::size_t hi = balanced ? block_bounds_[block + 1] : n * (block + 1) / blocks;
       for (std::size_t i = lo; i < hi; ++i) {
-        const Vec<D> xi_pos = p_.position[i];
-        const double ri = p_.radius[i];
-        Vec<D> own_force = Vec<D>::Zero();
-        Spin<D> own_torque = Spin<D>::Zero();
-        const std::size_t k_begin = cross ? cross_start_[i] : list_start_[i];
-        const std::size_t k_end = cross ? list_start_[i + 1] : cross_start_[i];
-        for (std::size_t k = k_begin; k < k_end; ++k) {
-          const std::size_t j = list_[k];
-          const Vec<D> d = xi_pos - p_.position[j];
-          const double reach = ri + p_.radius[j];
-          const double dist2 = d.squaredNorm();
-          ContactMemory<D>& slot = history_.pair(k);
-          const std::size_t back = slot_reverse_[k];
-          if (cross) pair_active_[back] = 0;
-          // Coincident centres have no normal direction (refused at setup).
-          if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
-            slot.touching = false;
-            slot.normal_force = 0.0;
-            continue;
-          }
-          const double dist = std::sqrt(dist2);
-          const Vec<D> nrm = d * (1.0 / dist);
-          const double overlap = reach - dist;
-          // The contact point is the middle of the overlap: the two lever arms add up to the
-          // distance of the centres, so friction conserves angular momentum exactly.
-          const double dent = std::max(0.0, overlap);
-          const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
-          Vec<D> v_rel = vel[i] - vel[j];
-          Spin<D> w_rel = Spin<D>::Zero();
-          if (rotation) {
-            v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
-            w_rel = spin[i] - spin[j];
-          }
-          ContactMemory<D>* spring = nullptr;
-          if (overlap > 0.0 && law.friction > 0.0) {
-            if (!slot.touching) slot = {Vec<D>::Zero(), true};
-            spring = &slot;
-          } else {
-            slot.touching = false;
-          }
-          const auto r = contact_force<D>(law, damping, rotation, nrm, overlap, pair_root_mass_[k],
-                                          v_rel, arm_i, w_rel, ri * p_.radius[j] / reach, spring, h,
-                                          verlet_h, slot.normal_force);
-          slot.normal_force = r.normal;
-          ++normal_calls;
-          if (spring != nullptr) ++friction_calls;
-          if (rolling) ++rolling_calls;
-          // The partner: the negated force, and the moment of the negated tangential force
-          // about its own centre (lever arm_j along +n), with the opposite rolling torque.
-          const Spin<D> torque_j = rotation
-                                       ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling)
-                                       : Spin<D>::Zero();
-          if (cross) {
-            pair_force_[back] = r.force;
-            pair_torque_i_[back] = r.torque;
-            pair_torque_j_[back] = torque_j;
-            pair_active_[back] = 1;
-          } else {
-            own_force += r.force;
-            own_torque += r.torque;
-            p_.force[j] -= r.force;
-            p_.torque[j] += torque_j;
-          }
-        }
-        if (cross) continue;
-        for (std::size_t k = cross_start_[i]; k < list_start_[i + 1]; ++k) {
-          const std::size_t back = slot_reverse_[k];
-          if (!pair_active_[back]) continue;
-          own_force += pair_force_[back];
-          own_torque += pair_torque_i_[back];
-        }
-        p_.force[i] += own_force;
-        p_.torque[i] += own_torque;
+        cross_start_[i] = static_cast<std::size_t>(
+            std::lower_bound(list_.begin() + static_cast<long>(list_start_[i]),
+                             list_.begin() + static_cast<long>(list_start_[i + 1]), hi) -
+            list_.begin());
       }
+      for (int phase = 0; phase < 2; ++phase) {  // 0: pairs into later blocks, 1: the rest
+        const bool cross = phase == 0;
+        if (!cross) {
+#pragma omp barrier
+          for (std::size_t j = lo; j < hi; ++j) {
+            Vec<D> f = Vec<D>::Zero();
+            Spin<D> torque = Spin<D>::Zero();
+            for (std::size_t place = reverse_start_[j];
+                 place < reverse_start_[j + 1] && reverse_owner_[place] < lo; ++place) {
+              if (!pair_active_[place]) continue;
+              f -= pair_force_[place];
+              torque += pair_torque_j_[place];
+            }
+            p_.force[j] = f;
+            p_.torque[j] = torque;
+          }
+        }
+        for (std::size_t i = lo; i < hi; ++i) {
+          const Vec<D> xi_pos = p_.position[i];
+          const double ri = p_.radius[i];
+          Vec<D> own_force = Vec<D>::Zero();
+          Spin<D> own_torque = Spin<D>::Zero();
+          const std::size_t k_begin = cross ? cross_start_[i] : list_start_[i];
+          const std::size_t k_end = cross ? list_start_[i + 1] : cross_start_[i];
+          for (std::size_t k = k_begin; k < k_end; ++k) {
+            const std::size_t j = list_[k];
+            const Vec<D> d = xi_pos - p_.position[j];
+            const double reach = ri + p_.radius[j];
+            const double dist2 = d.squaredNorm();
+            ContactMemory<D>& slot = history_.pair(k);
+            const std::size_t back = slot_reverse_[k];
+            if (cross) pair_active_[back] = 0;
+            // Coincident centres have no normal direction (refused at setup).
+            if (dist2 >= (reach + skin) * (reach + skin) || dist2 == 0.0) {
+              slot.touching = false;
+              slot.normal_force = 0.0;
+              continue;
+            }
+            const double dist = std::sqrt(dist2);
+            const Vec<D> nrm = d * (1.0 / dist);
+            const double overlap = reach - dist;
+            // The contact point is the middle of the overlap: the two lever arms add up to the
+            // distance of the centres, so friction conserves angular momentum exactly.
+            const double dent = std::max(0.0, overlap);
+            const double arm_i = ri - 0.5 * dent, arm_j = p_.radius[j] - 0.5 * dent;
+            Vec<D> v_rel = vel[i] - vel[j];
+            Spin<D> w_rel = Spin<D>::Zero();
+            if (rotation) {
+              v_rel -= spin_cross<D>(arm_i * spin[i] + arm_j * spin[j], nrm);
+              w_rel = spin[i] - spin[j];
+            }
+            ContactMemory<D>* spring = nullptr;
+            if (overlap > 0.0 && law.friction > 0.0) {
+              if (!slot.touching) slot = {Vec<D>::Zero(), true};
+              spring = &slot;
+            } else {
+              slot.touching = false;
+            }
+            const auto r = contact_force<D>(
+                law, damping, rotation, nrm, overlap, pair_root_mass_[k], v_rel, arm_i, w_rel,
+                ri * p_.radius[j] / reach, spring, h, verlet_h, slot.normal_force);
+            slot.normal_force = r.normal;
+            ++normal_calls;
+            if (spring != nullptr) ++friction_calls;
+            if (rolling) ++rolling_calls;
+            // The partner: the negated force, and the moment of the negated tangential force
+            // about its own centre (lever arm_j along +n), with the opposite rolling torque.
+            const Spin<D> torque_j =
+                rotation ? Spin<D>(moment<D>(arm_j * nrm, -r.tangential) - r.rolling)
+                         : Spin<D>::Zero();
+            if (cross) {
+              pair_force_[back] = r.force;
+              pair_torque_i_[back] = r.torque;
+              pair_torque_j_[back] = torque_j;
+              pair_active_[back] = 1;
+            } else {
+              own_force += r.force;
+              own_torque += r.torque;
+              p_.force[j] -= r.force;
+              p_.torque[j] += torque_j;
+            }
+          }
+          if (cross) continue;
+          for (std::size_t k = cross_start_[i]; k < list_start_[i + 1]; ++k) {
+            const std::size_t back = slot_reverse_[k];
+            if (!pair_active_[back]) continue;
+            own_force += pair_force_[back];
+            own_torque += pair_torque_i_[back];
+          }
+          p_.force[i] += own_force;
+          p_.torque[i] += own_torque;
+        }
+      }
+      if (balanced) block_seconds_[block] = since(start);
     }
-    if (balanced) block_seconds_[block] = since(start);
-  }
-  if (contacts && threads > 1) {
-    const std::size_t step = std::max<std::size_t>(1, n / 1000);
-    for (std::size_t b = 1; b < threads; ++b) {
-      const double below = block_seconds_[b - 1], above = block_seconds_[b];
-      if (below > 1.02 * above && block_bounds_[b] > block_bounds_[b - 1] + step) {
-        block_bounds_[b] -= step;
-      } else if (above > 1.02 * below && block_bounds_[b] + step < block_bounds_[b + 1]) {
-        block_bounds_[b] += step;
+    if (threads > 1) {
+      const std::size_t step = std::max<std::size_t>(1, n / 1000);
+      for (std::size_t b = 1; b < threads; ++b) {
+        const double below = block_seconds_[b - 1], above = block_seconds_[b];
+        if (below > 1.02 * above && block_bounds_[b] > block_bounds_[b - 1] + step) {
+          block_bounds_[b] -= step;
+        } else if (above > 1.02 * below && block_bounds_[b] + step < block_bounds_[b + 1]) {
+          block_bounds_[b] += step;
+        }
       }
     }
   }

@@ -165,6 +165,7 @@ class IsphSolver {
   void update_porosity();
   void update_exchange();
   void smooth(std::vector<double>& value) const;  // one kernel-smoothing pass
+  double self_weight(std::size_t i) const;        // W_ii: particle i's own kernel weight
   bool solids_present() const { return interaction_ && interaction_->solids().size() > 0; }
   bool porous() const { return !s_.porous_zones.empty() || solids_present(); }
   void update_density_and_surface();
