@@ -510,11 +510,13 @@ void IsphSolver<D>::solve_pressure(double dt) {
                      : s_.relaxation;
   if (s_.relaxation_time > 0.0) alpha = std::min(1.0, dt / s_.relaxation_time);
   const std::size_t n = p_.size();
+  const bool wall_neumann = s_.extrapolated_wall_pressure;
+  const double surface_pressure = surface_dirichlet_pressure();
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);
   long count = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!p_.is_dummy(i) && !p_.free_surface[i]) unknown[i] = count++;
+    if (in_pressure_system(i) && !p_.free_surface[i]) unknown[i] = count++;
   }
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(nbr_.size() + static_cast<std::size_t>(count));
@@ -530,6 +532,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     const double rho_i = kernel_density_[i];
     double divergence = 0.0;  // Eq. 13
     double diagonal = 0.0;
+    double known = 0.0;  // the row's terms in pressures that are not unknowns
     auto& entries = rows[static_cast<std::size_t>(row)];
     entries.clear();
     const double volume_i = p_.mass[i] / rho_i;
@@ -537,6 +540,13 @@ void IsphSolver<D>::solve_pressure(double dt) {
       const std::size_t j = static_cast<std::size_t>(nbr_[k]);
       const Vec<D> grad = nbr_f_[k] * nbr_r_[k];
       const double rho_j = kernel_density_[j];
+      // With extrapolated wall pressure a boundary particle stands for fluid that moves with the
+      // wall and feels gravity like the fluid does, so still water has no divergence at a wall
+      // and the wall's pressure comes from the Neumann condition below.
+      const bool neumann_neighbour = wall_neumann && !p_.is_fluid(j);
+      const Vec<D> vj = neumann_neighbour ? Vec<D>(wall_velocity(p_.moving_wall[j]) +
+                                                   dt * s_.gravity / coefficient_cr(j))
+                                          : Vec<D>(predicted_[j]);
       double c;
       if (volume_form) {
         // Where the porosity, and with it the particle volume V = m / rho_bar, varies (a bed
@@ -545,20 +555,29 @@ void IsphSolver<D>::solve_pressure(double dt) {
         // pressure is no solution at a bed's edge and the fluid streams through it. The
         // Laplacian row is multiplied by V_i, so the matrix stays symmetric.
         const double volume_j = p_.mass[j] / rho_j;
-        divergence += volume_j * (predicted_[j] - predicted_[i]).dot(grad);
+        divergence += volume_j * (vj - predicted_[i]).dot(grad);
         const double shape = nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
         c = 2.0 * volume_i * volume_j * shape;
       } else {
-        divergence += p_.mass[j] * (predicted_[j] - predicted_[i]).dot(grad);
+        divergence += p_.mass[j] * (vj - predicted_[i]).dot(grad);
         // Eq. 15 with the masses averaged, so the matrix is symmetric (exact for equal masses).
         c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
             nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+      }
+      if (neumann_neighbour) {
+        // dp/dn = rho0 g.n: p_j - p_i = rho0 g.(x_j - x_i), a known difference.
+        known -= c * rho0 * s_.gravity.dot(nbr_r_[k]);
+        continue;
       }
       // Dummies stay out of the Laplacian: the matrix is symmetric positive definite for every
       // solver, and all solvers see the same system.
       if (p_.is_dummy(j)) continue;
       diagonal -= c;
-      if (unknown[j] >= 0) entries.emplace_back(row, unknown[j], c);  // else p_j = 0
+      if (unknown[j] >= 0) {
+        entries.emplace_back(row, unknown[j], c);
+      } else if (p_.is_fluid(j)) {
+        known += c * surface_pressure;  // a dry wall particle: p = 0
+      }
     }
     if (!volume_form) divergence /= rho_i;
     // Continuity of the unified equation, d eps/dt + div v_bar = 0: where solids move, the
@@ -569,7 +588,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     // Eq. 20
     const double source =
         cr / eps * (target / dt * divergence + alpha * eps * (target - p_.density[i]) / (dt * dt));
-    rhs(row) = volume_form ? -volume_i * source : -source;
+    rhs(row) = (volume_form ? -volume_i * source : -source) - known;
     x(row) = p_.pressure[i];  // warm start
   }
   for (const auto& r : rows) triplets.insert(triplets.end(), r.begin(), r.end());
@@ -589,16 +608,54 @@ void IsphSolver<D>::solve_pressure(double dt) {
   stats_.ppe_iterations = result.iterations;
   stats_.ppe_residual = result.residual;
   stats_.unknowns = static_cast<std::size_t>(count);
-  for (std::size_t i = 0; i < n; ++i) p_.pressure[i] = unknown[i] >= 0 ? x(unknown[i]) : 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.pressure[i] = unknown[i] >= 0 ? x(unknown[i]) : (p_.is_fluid(i) ? surface_pressure : 0.0);
+  }
+  if (wall_neumann) {
+    // Wall particles: the kernel-weighted fluid pressure carried to the wall with the
+    // hydrostatic difference (Adami et al. 2012 without the wall's acceleration), the value
+    // the Neumann condition assumed; unclamped, so that a linear field stays linear across the
+    // wall. Dry wall particles: 0.
+#pragma omp parallel for schedule(static)
+    for (std::size_t w = p_.fluid_count; w < n; ++w) {
+      if (p_.is_dummy(w)) continue;
+      double sum = 0.0, weight = 0.0;
+      for (std::size_t k = nbr_start_[w]; k < nbr_start_[w + 1]; ++k) {
+        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        if (!p_.is_fluid(j)) continue;
+        sum += (p_.pressure[j] + rho0 * s_.gravity.dot(nbr_r_[k])) * nbr_w_[k];
+        weight += nbr_w_[k];
+      }
+      p_.pressure[w] = weight > 0.0 ? sum / weight : 0.0;
+    }
+  }
   // Dummies: the pressure of their wall particle plus the hydrostatic difference, so that the
   // pressure gradient near a wall sees a complete kernel.
   for (std::size_t d = p_.fluid_count; d < n; ++d) {
     if (!p_.is_dummy(d) || p_.anchor[d] < 0) continue;
     const std::size_t w = static_cast<std::size_t>(p_.anchor[d]);
-    p_.pressure[d] = p_.pressure[w] > 0.0
-                         ? p_.pressure[w] + rho0 * s_.gravity.dot(p_.position[d] - p_.position[w])
-                         : 0.0;
+    const double hydrostatic = rho0 * s_.gravity.dot(p_.position[d] - p_.position[w]);
+    if (wall_neumann) {
+      p_.pressure[d] = p_.pressure[w] + hydrostatic;
+    } else {
+      p_.pressure[d] = p_.pressure[w] > 0.0 ? p_.pressure[w] + hydrostatic : 0.0;
+    }
   }
+}
+
+template <int D>
+bool IsphSolver<D>::in_pressure_system(std::size_t i) const {
+  return s_.extrapolated_wall_pressure ? p_.is_fluid(i) : !p_.is_dummy(i);
+}
+
+template <int D>
+double IsphSolver<D>::surface_dirichlet_pressure() const {
+  return s_.half_layer_surface_pressure ? 0.5 * s_.density * s_.gravity.norm() * s_.spacing : 0.0;
+}
+
+template <int D>
+double IsphSolver<D>::coefficient_cr(std::size_t i) const {
+  return porous() ? inertia_coefficient(p_.porosity[i]) : 1.0;
 }
 
 template <int D>
@@ -610,7 +667,7 @@ void IsphSolver<D>::release_enclosed_groups() {
   std::vector<std::uint8_t> seen(n, 0);
   std::vector<std::size_t> members, stack;
   for (std::size_t start = 0; start < n; ++start) {
-    if (seen[start] || p_.is_dummy(start) || p_.free_surface[start]) continue;
+    if (seen[start] || !in_pressure_system(start) || p_.free_surface[start]) continue;
     members.clear();
     stack.assign(1, start);
     seen[start] = 1;
@@ -621,7 +678,7 @@ void IsphSolver<D>::release_enclosed_groups() {
       members.push_back(i);
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        if (p_.is_dummy(j)) continue;
+        if (!in_pressure_system(j)) continue;
         if (p_.free_surface[j]) {
           anchored = true;
         } else if (!seen[j]) {

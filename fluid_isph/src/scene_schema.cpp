@@ -90,6 +90,17 @@ scene::Key fluid_section_schema() {
                      .fallback("symmetric")
                      .meaning("symmetric: Eq. 14; corrected: kernel-renormalized pressure "
                               "differences, exact for linear fields at the free surface"));
+  keys.push_back(
+      Key::choice("wall_pressure", {"solved", "extrapolated"})
+          .fallback("solved")
+          .meaning("solved: the wall particles are unknowns of the PPE; extrapolated: the fluid's "
+                   "rows carry the Neumann condition dp/dn = rho0 g.n and the wall particles take "
+                   "the fluid's pressure plus the hydrostatic difference (docs/fluid.md)"));
+  keys.push_back(
+      Key::choice("surface_pressure", {"zero", "half_layer"})
+          .fallback("zero")
+          .meaning("Dirichlet value of the free-surface particles: zero, or rho0 |g| dx / 2, the "
+                   "weight of the half spacing of water above a surface particle's centre"));
   keys.push_back(Key::boolean("viscosity")
                      .fallback("true")
                      .meaning("compute the viscous term (Eq. 15) with kinematic_viscosity"));

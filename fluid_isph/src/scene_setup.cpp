@@ -134,6 +134,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   s.shifting = fluid["shifting"].as<double>();
   s.porosity_smoothing = fluid["porosity_smoothing"].as<int>();
   s.corrected_gradient = fluid["pressure_gradient"].as<std::string>() == "corrected";
+  s.extrapolated_wall_pressure = fluid["wall_pressure"].as<std::string>() == "extrapolated";
+  s.half_layer_surface_pressure = fluid["surface_pressure"].as<std::string>() == "half_layer";
   s.solver = ppe_solver_from_name(fluid["ppe"]["solver"].as<std::string>());
   s.solver_tolerance = fluid["ppe"]["tolerance"].as<double>();
   s.solver_max_iterations = fluid["ppe"]["max_iterations"].as<int>();

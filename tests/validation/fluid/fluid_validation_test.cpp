@@ -102,8 +102,9 @@ TEST(DamBreak, ConservesMassAndVolume) {
 
 // Still water: after 2 s the interior pressure is within 1 % of rho g h (RMS over interior
 // particles, relative to rho g H), the surface is still at 0.2 m within one spacing, and the
-// peak speed stays below sqrt(g dx). Issue 3 asks for a peak below 1e-3 sqrt(g H), which we do
-// not reach yet (docs/validation.md); the value is printed.
+// peak speed stays below 1e-3 sqrt(g H) (issue 3). The scene names the boundary conditions that
+// hold still water still (corrected gradient, extrapolated wall pressure, half-layer surface
+// pressure); docs/validation.md gives what the defaults do.
 TEST(Hydrostatic, StaysInPlace) {
   const auto scene = cosim::validation::load_config("isph_hydrostatic.yaml", schema());
   auto fluid = build_solver<2>(scene);
@@ -127,7 +128,7 @@ TEST(Hydrostatic, StaysInPlace) {
       rms, speed, speed / std::sqrt(9.81 * 0.2), top);
   EXPECT_LT(rms, 0.01);
   EXPECT_NEAR(top, 0.1975, 0.005);
-  EXPECT_LT(speed, std::sqrt(9.81 * 0.005));
+  EXPECT_LT(speed, 1e-3 * std::sqrt(9.81 * 0.2));
 }
 
 // Porous dam break of Liu et al. (1999) at dx = 10 mm: water passes through the porous dam

@@ -81,6 +81,13 @@ struct IsphSettings {
   double cfl = 0.25;
   double shifting = 0.0;            // A of Fickian particle shifting; 0: off
   bool corrected_gradient = false;  // true: renormalized difference gradient instead of Eq. 14
+  // true: the walls' pressure follows from the fluid (a Neumann condition dp/dn = rho0 g.n in the
+  // fluid's PPE rows, boundary pressures extrapolated afterwards) instead of wall particles
+  // being PPE unknowns.
+  bool extrapolated_wall_pressure = false;
+  // true: free-surface particles carry rho0 |g| dx / 2, the weight of the half spacing of water
+  // above their centre, instead of p = 0.
+  bool half_layer_surface_pressure = false;
   PpeSolverType solver = PpeSolverType::CgIncompleteCholesky;
   double solver_tolerance = 1e-8;
   int solver_max_iterations = 2000;
@@ -172,6 +179,10 @@ class IsphSolver {
   void predict(double dt);
   void solve_pressure(double dt);
   void release_enclosed_groups();
+  // Whether particle i belongs to the PPE (as an unknown or as a Dirichlet value).
+  bool in_pressure_system(std::size_t i) const;
+  double surface_dirichlet_pressure() const;  // Pa
+  double coefficient_cr(std::size_t i) const;  // C_r(eps_i), 1 outside porous media
   void correct(double dt);
   void keep_out_of_walls(double dt);  // dt: the step just taken
   void check_state() const;
