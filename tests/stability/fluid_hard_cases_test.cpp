@@ -127,8 +127,9 @@ TEST(FluidHardCases, GateStartingAt068FromRest) {
   EXPECT_LT(worst_rise, 0.1 * std::abs(e0));
 }
 
-// Still water 80 particle rows deep with the renormalized gradient and shifting (the scene's
-// comment: the defaults go unstable here): it stays still, keeps its volume and its pressure.
+// Still water 80 particle rows deep with the boundary conditions of a hydrostatic field (the
+// scene's comment: the defaults go unstable here): it stays still, keeps its volume and its
+// pressure.
 TEST(FluidHardCases, FineHydrostaticColumnStaysStill) {
   const auto scene = stability::load_hard_case("fine_hydrostatic.yaml");
   auto fluid = isph::build_solver<2>(scene);
@@ -153,7 +154,7 @@ TEST(FluidHardCases, FineHydrostaticColumnStaysStill) {
       "fine hydrostatic: peak speed %.4f m/s, mean density error <= %.4f, RMS pressure "
       "error %.4f of rho g H at 0.3 s\n",
       worst_speed, worst_density, rms);
-  EXPECT_LT(worst_speed, 0.1 * std::sqrt(g * depth));
+  EXPECT_LT(worst_speed, 0.01 * std::sqrt(g * depth));
   EXPECT_LT(worst_density, 0.01);
-  EXPECT_LT(rms, 0.02);
+  EXPECT_LT(rms, 0.005);
 }
