@@ -185,6 +185,15 @@ scene::Key fluid_section_schema() {
                   .meaning("2D only: depth of the slab each bead stands for; its volume "
                            "fraction in the plane is V_s / depth (docs/coupling.md); 0: the "
                            "bead's diameter"),
+              Key::number("coupling_width")
+                  .at_least(1)
+                  .at_most(4)
+                  .fallback("1")
+                  .meaning("smoothing length of the kernel that interpolates the fluid at a "
+                           "solid and spreads the drag's reaction, over the fluid's: wider "
+                           "spreads a bead's own reaction over more fluid, which cuts the "
+                           "self-induced velocity it reads back (docs/coupling.md); porosity "
+                           "keeps the fluid's kernel"),
           })
           .meaning("Fluid-solid interaction of the overlap model, computed by the fluid: "
                    "porosity from the solids (Eqs. 21-25), drag and buoyancy on each solid "

@@ -177,6 +177,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
       interaction.buoyancy = buoyancy_from_name(b);
     interaction.porosity_min = in["porosity_min"].as<double>();
     interaction.slab_depth = in["slab_depth"].as<double>();
+    interaction.coupling_width = in["coupling_width"].as<double>();
     interaction.alpha_c = s.resistance.alpha_c;
     interaction.beta_c = s.resistance.beta_c;
     s.interaction = interaction;

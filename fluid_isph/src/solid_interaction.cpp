@@ -109,12 +109,15 @@ SolidInteraction<D>::SolidInteraction(InteractionSettings settings, const Kernel
       rho_(fluid_density),
       nu_(kinematic_viscosity),
       gravity_(std::move(gravity)),
+      coupling_kernel_(kernel.type(), kernel.h() * settings.coupling_width),
       stable_dt_(std::numeric_limits<double>::infinity()) {}
 
 template <int D>
 void SolidInteraction<D>::set_solids(SolidSample<D> solids) {
   solids_ = std::move(solids);
-  if (solids_.size() > 0) solid_grid_.build(solids_.position, kernel_.support());
+  if (solids_.size() > 0)
+    solid_grid_.build(solids_.position,
+                      std::max(kernel_.support(), coupling_kernel_.support()));
 }
 
 template <int D>
@@ -162,8 +165,12 @@ typename SolidInteraction<D>::Fraction SolidInteraction<D>::solid_fraction(
 template <int D>
 SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particles,
                                                const std::vector<double>& volume,
-                                               const CellGrid<D>& grid,
+                                               const CellGrid<D>& fluid_grid,
                                                std::vector<Vec<D>>& fluid_force) const {
+  const Kernel<D>& kernel = coupling_kernel_;
+  const bool widened = s_.coupling_width != 1.0;
+  if (widened) coupling_grid_.build(particles.position, kernel.support());
+  const CellGrid<D>& grid = widened ? coupling_grid_ : fluid_grid;
   const std::size_t ns = solids_.size();
   SolidExchange<D> out;
   out.force.assign(ns, Vec<D>::Zero());
@@ -172,7 +179,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
   out.wetted_fraction.assign(ns, 0.0);
   out.fluid_velocity.assign(ns, Vec<D>::Zero());
   std::vector<double> shepard(ns, 0.0), drag_factors(ns, 0.0);
-  const double support2 = kernel_.support() * kernel_.support();
+  const double support2 = kernel.support() * kernel.support();
   const double mu = rho_ * nu_;
   double solid_rate = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : solid_rate)
@@ -188,7 +195,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
       const Vec<D> r = xk - particles.position[j];
       const double r2 = r.squaredNorm();
       if (r2 >= support2) return;
-      const double w = volume[j] * kernel_.w(std::sqrt(r2));
+      const double w = volume[j] * kernel.w(std::sqrt(r2));
       all_sum += w;
       p_sum += w * particles.pressure[j];
       if (particles.is_fluid(j)) {
@@ -230,7 +237,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
         const Vec<D> r = xk - particles.position[j];
         const double dist = r.norm();
         if (dist * dist >= support2 || dist == 0.0) return;
-        const Vec<D> gw = kernel_.dw_dr(dist) / dist * r;  // grad_k W_kj
+        const Vec<D> gw = kernel.dw_dr(dist) / dist * r;  // grad_k W_kj
         grad_sum += volume[j] * (particles.pressure[j] - p_k) * gw;
         moment -= volume[j] * gw * r.transpose();
       });
@@ -252,7 +259,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
       if (shepard[k] <= 0.0) return;
       const double r2 = (xj - solids_.position[k]).squaredNorm();
       if (r2 >= support2) return;
-      const double weight = volume[j] * kernel_.w(std::sqrt(r2)) / shepard[k];
+      const double weight = volume[j] * kernel.w(std::sqrt(r2)) / shepard[k];
       f -= weight * out.drag[k] / force_depth(k);
       // The fluid around a bead relaxes towards it together: a uniform change dv of the fluid
       // velocity changes the force on j by K_k w_kj dv, so the rate is sum_k K_k w_kj / m_j.

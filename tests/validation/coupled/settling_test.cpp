@@ -61,9 +61,23 @@ TEST(SettlingSphere, ReynoldsNumber100WithinFivePercent) {
 TEST(SettlingSphere, ReynoldsNumber10) {
   const Settling s = settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"}});
   report("Re ~ 10, ergun_wen_yu, dx = d", s);
-  // Reported (docs/validation.md): the bead's own reaction drags the fluid around it along, and
-  // at dx = d the interpolated fluid velocity follows the bead; asserted only to 15 %.
-  EXPECT_NEAR(s.measured, s.expected, 0.15 * s.expected);
+  EXPECT_NEAR(s.measured, s.expected, 0.05 * s.expected);
+}
+
+// The bead's own reaction drags the fluid around it along, and the fluid velocity interpolated
+// at the bead follows it (the self-induced velocity of unresolved coupling): with the fluid's
+// own kernel for the coupling the bead settles too fast; the scene's wider coupling kernel
+// spreads the reaction over eight times the fluid and reads it back diluted.
+TEST(SettlingSphere, WideCouplingKernelCutsTheSelfInducedVelocity) {
+  const std::pair<std::string, std::string> re10{"kinematic_viscosity: 6.0e-6",
+                                                 "kinematic_viscosity: 3.0e-5"};
+  const Settling narrow =
+      settle({re10, {"archimedes, coupling_width: 2}", "archimedes, coupling_width: 1}"}});
+  const Settling wide = settle({re10});
+  report("Re ~ 10, coupling kernel = the fluid's", narrow);
+  report("Re ~ 10, coupling kernel twice as wide", wide);
+  EXPECT_GT(narrow.measured, wide.measured) << "the wide kernel should slow the bead";
+  EXPECT_LT(std::abs(wide.measured - wide.expected), std::abs(narrow.measured - narrow.expected));
 }
 
 TEST(SettlingSphere, AkbariLawFallsFarTooFastAtHighPorosity) {
@@ -84,10 +98,9 @@ TEST(SettlingSphere, AkbariLawFallsFarTooFastAtHighPorosity) {
 }  // namespace
 
 // The error of unresolved coupling against the ratio of fluid spacing to bead diameter, at
-// Re ~ 10 (docs/validation.md has the table). Printed; asserted only that it does not grow as
-// the kernel widens around the bead.
+// Re ~ 10 with the scene's coupling kernel (docs/validation.md has the table): within 5 % at
+// each.
 TEST(SettlingSphere, ErrorAgainstSpacingRatio) {
-  double previous = 1e9;
   for (const char* dx : {"0.0027", "0.003333333", "0.005"}) {
     const Settling s =
         settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"},
@@ -95,7 +108,6 @@ TEST(SettlingSphere, ErrorAgainstSpacingRatio) {
     const double error = (s.measured - s.expected) / s.expected;
     std::printf("Re ~ 10, dx / d = %.2f: settling speed %.4f m/s, %+.1f %%\n",
                 std::stod(dx) / 2.7e-3, s.measured, 100.0 * error);
-    EXPECT_LT(std::abs(error), std::abs(previous) + 0.02);
-    previous = error;
+    EXPECT_LT(std::abs(error), 0.05);
   }
 }

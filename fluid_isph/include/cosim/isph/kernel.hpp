@@ -32,6 +32,7 @@ class Kernel {
   }
 
   double h() const { return h_; }
+  KernelType type() const { return type_; }
   double support() const { return support_; }  // radius beyond which W = 0
 
   double w(double r) const {

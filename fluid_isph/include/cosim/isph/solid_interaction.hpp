@@ -77,6 +77,10 @@ struct InteractionSettings {
   double porosity_min = 0.3;              // eps is clamped to [porosity_min, 1]
   double slab_depth = 0.0;                // 2D: m; 0 uses each bead's diameter
   double alpha_c = 200.0, beta_c = 1.1;   // Akbari's constants for the akbari law
+  // Smoothing length of the kernel that interpolates the fluid at a solid and spreads its
+  // reaction, over the fluid's: above 1 a bead's own reaction is spread over more fluid and
+  // averaged out of the velocity it reads (the self-induced velocity, docs/coupling.md).
+  double coupling_width = 1.0;
 };
 
 // The solids as the fluid sees them (from the protocol's SolidState).
@@ -128,7 +132,8 @@ class SolidInteraction {
   // Eq. 23 and the forces: returns the exchange at each solid and writes the drag's reaction on
   // each fluid particle into `fluid_force` (N, per unit depth in 2D; sized to the fluid count).
   // `volume` holds m_j / rho_bar_j of every particle; `grid` is the cell grid of all SPH
-  // particles. Also sets stable_dt().
+  // particles (with a coupling_width above 1 a grid of the wider support is built here). Also
+  // sets stable_dt().
   SolidExchange<D> exchange(const FluidParticles<D>& particles, const std::vector<double>& volume,
                             const CellGrid<D>& grid, std::vector<Vec<D>>& fluid_force) const;
 
@@ -141,8 +146,10 @@ class SolidInteraction {
   Kernel<D> kernel_;
   double rho_, nu_;
   Vec<D> gravity_;
+  Kernel<D> coupling_kernel_;  // the fluid's, widened by coupling_width
   SolidSample<D> solids_;
   CellGrid<D> solid_grid_;
+  mutable CellGrid<D> coupling_grid_;  // all SPH particles, cells of the coupling support
   mutable double stable_dt_;
 };
 
