@@ -4,7 +4,8 @@
 # 1e-3 sqrt(g H) and the free surface stays level. Still water needs boundary conditions that
 # are consistent with a hydrostatic field: the pressure gradient exact for linear fields, the
 # walls' pressure from a Neumann condition, and the surface particles at the pressure of the
-# half spacing of water above them (docs/fluid.md). With the defaults (symmetric Eq. 14, wall
+# half spacing of water above them (docs/fluid.md); they hold it from the initial lattice, not
+# from a disordered start (docs/validation.md). With the defaults (symmetric Eq. 14, wall
 # particles in the PPE, p = 0 at the surface) the column falls, its square lattice buckles and
 # the water keeps moving at about 20 mm/s RMS (docs/validation.md). This case also set the
 # default relaxation alpha with those defaults (the paper does the same).

@@ -104,7 +104,8 @@ TEST(DamBreak, ConservesMassAndVolume) {
 // particles, relative to rho g H), the surface is still at 0.2 m within one spacing, and the
 // peak speed stays below 1e-3 sqrt(g H) (issue 3). The scene names the boundary conditions that
 // hold still water still (corrected gradient, extrapolated wall pressure, half-layer surface
-// pressure); docs/validation.md gives what the defaults do.
+// pressure, from the initial lattice); docs/validation.md gives what the defaults and a
+// disordered start do.
 TEST(Hydrostatic, StaysInPlace) {
   const auto scene = cosim::validation::load_config("isph_hydrostatic.yaml", schema());
   auto fluid = build_solver<2>(scene);
