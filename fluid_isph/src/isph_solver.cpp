@@ -233,14 +233,8 @@ void IsphSolver<D>::update_porosity() {
     // neighbours' porosity (its own kernel, mostly outside the tank, sees too few solids).
     for (std::size_t i = p_.fluid_count; i < n; ++i) {
       if (p_.is_dummy(i)) continue;
-      double num = 0.0, den = 0.0;
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        if (!p_.is_fluid(j)) continue;
-        num += nbr_w_[k] * value[j];
-        den += nbr_w_[k];
-      }
-      if (den > 0) value[i] = std::min(value[i], num / den);
+      const auto average = fluid_average(i, [&](std::size_t j, std::size_t) { return value[j]; });
+      if (average) value[i] = std::min(value[i], *average);
     }
     for (std::size_t i = p_.fluid_count; i < n; ++i) {
       if (p_.is_dummy(i) && p_.anchor[i] >= 0)
@@ -544,9 +538,10 @@ void IsphSolver<D>::solve_pressure(double dt) {
       // wall and feels gravity like the fluid does, so still water has no divergence at a wall
       // and the wall's pressure comes from the Neumann condition below.
       const bool neumann_neighbour = wall_neumann && !p_.is_fluid(j);
-      const Vec<D> vj = neumann_neighbour ? Vec<D>(wall_velocity(p_.moving_wall[j]) +
-                                                   dt * s_.gravity / coefficient_cr(j))
-                                          : Vec<D>(predicted_[j]);
+      const Vec<D> vj =
+          neumann_neighbour
+              ? Vec<D>(wall_velocity(p_.moving_wall[j]) + dt * s_.gravity / coefficient_cr(j))
+              : Vec<D>(predicted_[j]);
       double c;
       if (volume_form) {
         // Where the porosity, and with it the particle volume V = m / rho_bar, varies (a bed
@@ -619,14 +614,10 @@ void IsphSolver<D>::solve_pressure(double dt) {
 #pragma omp parallel for schedule(static)
     for (std::size_t w = p_.fluid_count; w < n; ++w) {
       if (p_.is_dummy(w)) continue;
-      double sum = 0.0, weight = 0.0;
-      for (std::size_t k = nbr_start_[w]; k < nbr_start_[w + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-        if (!p_.is_fluid(j)) continue;
-        sum += (p_.pressure[j] + rho0 * s_.gravity.dot(nbr_r_[k])) * nbr_w_[k];
-        weight += nbr_w_[k];
-      }
-      p_.pressure[w] = weight > 0.0 ? sum / weight : 0.0;
+      const auto average = fluid_average(w, [&](std::size_t j, std::size_t k) {
+        return p_.pressure[j] + rho0 * s_.gravity.dot(nbr_r_[k]);
+      });
+      p_.pressure[w] = average.value_or(0.0);
     }
   }
   // Dummies: the pressure of their wall particle plus the hydrostatic difference, so that the
@@ -641,6 +632,20 @@ void IsphSolver<D>::solve_pressure(double dt) {
       p_.pressure[d] = p_.pressure[w] > 0.0 ? p_.pressure[w] + hydrostatic : 0.0;
     }
   }
+}
+
+template <int D>
+template <typename Value>
+std::optional<double> IsphSolver<D>::fluid_average(std::size_t i, Value&& value) const {
+  double sum = 0.0, weight = 0.0;
+  for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
+    const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+    if (!p_.is_fluid(j)) continue;
+    sum += nbr_w_[k] * value(j, k);
+    weight += nbr_w_[k];
+  }
+  if (!(weight > 0.0)) return std::nullopt;
+  return sum / weight;
 }
 
 template <int D>

@@ -116,8 +116,7 @@ template <int D>
 void SolidInteraction<D>::set_solids(SolidSample<D> solids) {
   solids_ = std::move(solids);
   if (solids_.size() > 0)
-    solid_grid_.build(solids_.position,
-                      std::max(kernel_.support(), coupling_kernel_.support()));
+    solid_grid_.build(solids_.position, std::max(kernel_.support(), coupling_kernel_.support()));
 }
 
 template <int D>

@@ -179,9 +179,13 @@ class IsphSolver {
   void predict(double dt);
   void solve_pressure(double dt);
   void release_enclosed_groups();
+  // Kernel-weighted average over particle i's fluid neighbours of value(j, slot); none without
+  // fluid neighbours.
+  template <typename Value>
+  std::optional<double> fluid_average(std::size_t i, Value&& value) const;
   // Whether particle i belongs to the PPE (as an unknown or as a Dirichlet value).
   bool in_pressure_system(std::size_t i) const;
-  double surface_dirichlet_pressure() const;  // Pa
+  double surface_dirichlet_pressure() const;   // Pa
   double coefficient_cr(std::size_t i) const;  // C_r(eps_i), 1 outside porous media
   void correct(double dt);
   void keep_out_of_walls(double dt);  // dt: the step just taken
