@@ -126,15 +126,17 @@ TEST(Porosity, UniformBedGivesItsSolidFractionInside) {
   }
 }
 
+// coupling_width: the coupling kernel's smoothing length over the fluid's (the reaction then
+// reaches fluid particles beyond the fluid kernel's support, which the balance must include).
 template <int D>
-void check_exchange_balance() {
+void check_exchange_balance(double coupling_width = 1.0) {
   std::mt19937 random(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double dx = kD;
   const Kernel<D> kernel(KernelType::WendlandC2, 1.3 * dx);
   SolidInteraction<D> interaction(
-      {DragLaw::Blended, BuoyancyModel::PressureGradient, 0.3, 0.0, 200.0, 1.1}, kernel, kRho, kNu,
-      Vec<D>::UnitY() * -9.81);
+      {DragLaw::Blended, BuoyancyModel::PressureGradient, 0.3, 0.0, 200.0, 1.1, coupling_width},
+      kernel, kRho, kNu, Vec<D>::UnitY() * -9.81);
   auto fluid = fluid_lattice<D>(D == 2 ? 30 : 10, dx, 0.6);
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     for (int a = 0; a < D; ++a) {
@@ -186,6 +188,43 @@ TEST(Exchange, DragAndReactionSumToZeroIn2D) {
 }
 TEST(Exchange, DragAndReactionSumToZeroIn3D) {
   check_exchange_balance<3>();
+}
+TEST(Exchange, DragAndReactionSumToZeroWithAWideCouplingKernel) {
+  check_exchange_balance<2>(2.0);
+  check_exchange_balance<3>(2.0);
+}
+
+// With a wider coupling kernel the fluid velocity read at a solid averages over more fluid: in
+// a uniform flow it is still that flow (the weights stay normalized), and the reaction reaches
+// fluid particles outside the fluid kernel's support.
+TEST(Exchange, WideCouplingKernelReadsAUniformFlowAndSpreadsTheReaction) {
+  const double dx = kD;
+  const Kernel<2> kernel(KernelType::WendlandC2, 1.3 * dx);
+  auto fluid = fluid_lattice<2>(30, dx, 1.0);
+  for (auto& v : fluid.velocity) v = Vec<2>(0.05, -0.02);
+  std::vector<double> volume(fluid.size());
+  for (std::size_t i = 0; i < fluid.size(); ++i) volume[i] = fluid.mass[i] / kRho;
+  SolidSample<2> solid;
+  solid.id = {1};
+  solid.position = {Vec<2>(15.2 * dx, 14.9 * dx)};
+  solid.velocity = {Vec<2>::Zero()};
+  solid.diameter = {kD};
+  solid.density = {2500.0};
+  std::size_t reached[2] = {0, 0};
+  for (int w = 0; w < 2; ++w) {
+    SolidInteraction<2> interaction(
+        {DragLaw::ErgunWenYu, std::nullopt, 0.3, 0.0, 200.0, 1.1, w == 0 ? 1.0 : 2.0}, kernel, kRho,
+        kNu, Vec<2>::UnitY() * -9.81);
+    interaction.set_solids(solid);
+    CellGrid<2> grid;
+    grid.build(fluid.position, kernel.support());
+    std::vector<Vec<2>> on_fluid;
+    const auto exchange = interaction.exchange(fluid, volume, grid, on_fluid);
+    EXPECT_NEAR(exchange.fluid_velocity[0](0), 0.05, 1e-12);
+    EXPECT_NEAR(exchange.fluid_velocity[0](1), -0.02, 1e-12);
+    for (const auto& f : on_fluid) reached[w] += f.norm() > 0.0;
+  }
+  EXPECT_GT(reached[1], 3 * reached[0]) << "the wide kernel should spread the reaction";
 }
 
 }  // namespace

@@ -1,0 +1,81 @@
+// The wall and surface pressure conditions of a still column (docs/fluid.md, boundary conditions
+// for still water): with the Neumann walls and the half-layer surface one projection gives the
+// hydrostatic field everywhere, walls included.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "cosim/common/scene_sections.hpp"
+#include "cosim/isph/scene_schema.hpp"
+#include "cosim/isph/scene_setup.hpp"
+
+namespace cosim::isph {
+namespace {
+
+IsphSolver<2> still_column(const std::string& keys) {
+  const std::string text = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.01, dt: 2.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.1, 0.2]}
+fluid:
+  executable: isph
+  particle_spacing: 0.005
+)" + keys + R"(
+  regions:
+    - {min: [0, 0], max: [0.1, 0.1]}
+)";
+  return build_solver<2>(scene::Scene::parse(
+      text, "column.yaml",
+      scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
+}
+
+TEST(BoundaryPressure, NeumannWallsAndHalfLayerSurfaceGiveTheHydrostaticFieldAtOnce) {
+  auto solver = still_column(
+      "  pressure_gradient: corrected\n  wall_pressure: extrapolated\n  surface_pressure: "
+      "half_layer");
+  solver.step(2e-3);
+  const auto& p = solver.particles();
+  const double rho_g = 1000.0 * 9.81, depth = 0.1, dx = 0.005;
+  double worst_fluid = 0.0, worst_wall = 0.0, fastest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double y = p.position[i](1);
+    const double expected = rho_g * (depth - y);
+    if (p.is_fluid(i)) {
+      worst_fluid = std::max(worst_fluid, std::abs(p.pressure[i] - expected));
+      fastest = std::max(fastest, p.velocity[i].norm());
+    } else if (!p.is_dummy(i) && y > 0.0 && y < depth - dx) {
+      // wall particles beside the water (the floor's are below y = 0)
+      worst_wall = std::max(worst_wall, std::abs(p.pressure[i] - expected));
+    } else if (!p.is_dummy(i) && y > depth + 3 * dx) {
+      EXPECT_EQ(p.pressure[i], 0.0) << "a dry wall particle at y = " << y;
+    }
+  }
+  // What is left is the relaxation term of Eq. 20 reading the kernel deficit of the second row
+  // below the surface (3.7 Pa, 1.3 mm/s). The defaults (wall particles in the PPE, p = 0 at the
+  // surface, Eq. 14) are 11 % low at the floor and let the top row fall at 12 mm/s.
+  EXPECT_LT(worst_fluid, 5e-3 * rho_g * depth);
+  EXPECT_LT(worst_wall, 5e-3 * rho_g * depth);
+  EXPECT_LT(fastest, 2.5e-3);  // m/s after one 2 ms step
+}
+
+// The surface particles' Dirichlet value is the weight of the half spacing above them; with
+// p = 0 instead the whole field sits rho g dx / 2 lower.
+TEST(BoundaryPressure, HalfLayerSurfaceLiftsTheFieldByHalfASpacing) {
+  auto half = still_column(
+      "  pressure_gradient: corrected\n  wall_pressure: extrapolated\n  surface_pressure: "
+      "half_layer");
+  auto zero = still_column("  pressure_gradient: corrected\n  wall_pressure: extrapolated");
+  half.step(2e-3);
+  zero.step(2e-3);
+  const double offset = 0.5 * 1000.0 * 9.81 * 0.005;
+  for (std::size_t i = 0; i < half.particles().fluid_count; ++i) {
+    EXPECT_NEAR(half.particles().pressure[i] - zero.particles().pressure[i], offset, 0.01 * offset)
+        << "particle " << i;
+  }
+}
+
+}  // namespace
+}  // namespace cosim::isph
