@@ -23,7 +23,9 @@ struct Settling {
   double expected;  // m/s, lone sphere (eps = 1) under the scene's drag law
 };
 
-Settling settle(const std::vector<std::pair<std::string, std::string>>& edits) {
+// The mean settling speed over [window_start, end of the scene].
+Settling settle(const std::vector<std::pair<std::string, std::string>>& edits,
+                double window_start = 0.15) {
   const auto scene = validation::load_config(
       "coupled_settling_sphere.yaml",
       scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()), edits);
@@ -33,7 +35,7 @@ Settling settle(const std::vector<std::pair<std::string, std::string>>& edits) {
   double sum = 0.0, weight = 0.0;
   while (run.time() < t_end - 1e-12) {
     const double dt = run.step(std::min(dt_max, t_end - run.time()));
-    if (run.time() > 0.15) {
+    if (run.time() > window_start) {
       sum += -run.solid.particles().velocity[0](2) * dt;
       weight += dt;
     }
@@ -78,6 +80,23 @@ TEST(SettlingSphere, WideCouplingKernelCutsTheSelfInducedVelocity) {
   report("Re ~ 10, coupling kernel twice as wide", wide);
   EXPECT_GT(narrow.measured, wide.measured) << "the wide kernel should slow the bead";
   EXPECT_LT(std::abs(wide.measured - wide.expected), std::abs(narrow.measured - narrow.expected));
+}
+
+// Re ~ 0.1 (nu = 4e-4): the bead's disturbance spreads by viscosity and falls off only like the
+// inverse of the coupling width, so this case takes a kernel three times the fluid's (+8 % with
+// twice) and a tank twice as wide (22 d), whose walls would slow the bead (docs/validation.md).
+// The speed is steady from 0.02 s; timed over 0.04-0.14 s.
+TEST(SettlingSphere, ReynoldsNumberPointOneInAWideTank) {
+  const Settling s =
+      settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 4.0e-4"},
+              {"end: 0.25", "end: 0.14"},
+              {"max: [0.03, 0.03, 0.08]", "max: [0.0594, 0.0594, 0.08]"},
+              {"max: [0.03, 0.03, 0.08]", "max: [0.0594, 0.0594, 0.08]"},
+              {"position: [0.015, 0.015, 0.065]", "position: [0.0297, 0.0297, 0.065]"},
+              {"archimedes, coupling_width: 2}", "archimedes, coupling_width: 3}"}},
+             0.04);
+  report("Re ~ 0.1, ergun_wen_yu, dx = d, coupling kernel three times the fluid's, 22 d tank", s);
+  EXPECT_NEAR(s.measured, s.expected, 0.05 * s.expected);
 }
 
 TEST(SettlingSphere, AkbariLawFallsFarTooFastAtHighPorosity) {
