@@ -3,8 +3,8 @@
 # at V = 10 mm/s through a viscous liquid (nu = 1e-4 m^2/s) in a tank with a free surface
 # above, so the liquid it displaces passes up through it at the superficial relative velocity V
 # (Re_p = 0.27).
-# validation.coupled.PackedBedPressureDrop: the pressure drop across the bed, less the
-# hydrostatic part, within 5 % of Ergun's (drag: ergun_wen_yu). The beads are moved by the test
+# validation.coupled.PackedBed.PressureDropMatchesErgun: the pressure gradient inside the bed,
+# less the hydrostatic part, within 5 % of Ergun's (drag: ergun_wen_yu). The beads are moved by the test
 # (a kinematic bed); the solid section only places them.
 dimension: 2
 gravity: [0, -9.81]
@@ -15,6 +15,13 @@ fluid:
   executable: isph
   kinematic_viscosity: 1.0e-4
   particle_spacing: 0.0027
+  # The fluid in the bed is thinned to eps of the lattice: its smoothing length follows its
+  # volume, the gradient is exact for linear fields, and the walls take the fluid's pressure
+  # through the Neumann condition (docs/fluid.md). With the defaults the interior gradient is
+  # +35 %.
+  adaptive_smoothing: true
+  pressure_gradient: corrected
+  wall_pressure: extrapolated
   regions:
     - {min: [0, 0], max: [0.0324, 0.108]}
   interaction: {drag: ergun_wen_yu, buoyancy: none}

@@ -32,16 +32,16 @@ double gradient_moment_y(const cosim::isph::IsphSolver<D>& fluid, std::size_t i)
   return moment;
 }
 
-// Not met yet (docs/validation.md). Ergun's equation holds for a uniform bed, so the test asserts
-// the pressure gradient between a quarter and three quarters of the bed's length, away from the
-// smoothed porosity of its ends (the drop across the whole bed is printed too: 12 rows with a
-// kernel of 2-3 rows lose about a fifth of it to the ends). Measured: +35 % in the interior,
-// although the drag there divided by eps is Ergun's to 1 %: the fluid in the bed, thinned to
-// about 8 neighbours (about 20 in clear water), reads gradients short (the moment printed: 0.83)
-// and over-reads its mass (its kernel density against its mass per area), so it builds a steeper
-// pressure gradient to balance the reaction it receives. Run with --gtest_also_run_disabled_tests;
-// it prints these.
-TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
+// Ergun's equation holds for a uniform bed, so the test asserts the pressure gradient between a
+// quarter and three quarters of the bed's length, away from the smoothed porosity of its ends
+// (the drop across the whole bed is printed too: 12 rows with a kernel of 2-3 rows lose about a
+// fifth of it to the ends). With the fluid's defaults the interior reads +35 %: the fluid in the
+// bed, thinned to about 8 neighbours, reads gradients short (the moment printed: 0.83) and
+// over-reads its mass. The scene names the adaptive smoothing length (the thinned fluid keeps
+// its neighbours), the corrected gradient and the extrapolated wall pressure; the test also
+// asserts that the liquid inside passes at the speed continuity asks for, so that the match is
+// not bought with a wrong flow (docs/validation.md).
+TEST(PackedBed, PressureDropMatchesErgun) {
   const auto scene = cosim::validation::load_config(
       "coupled_packed_bed.yaml", cosim::scene::scene_schema(cosim::isph::fluid_section_schema(),
                                                             cosim::dem::solid_section_schema()));
@@ -157,6 +157,9 @@ TEST(PackedBed, DISABLED_PressureDropMatchesErgun) {
       sum_interior_drag / static_cast<double>(interior_beads) / (d * d * d),
       sum_moment / static_cast<double>(moment_samples), sum_mass_ratio / samples);
   EXPECT_NEAR(gradient, ergun_gradient, 0.05 * ergun_gradient);
+  const double continuity = (1 - eps) * speed / eps;
+  EXPECT_NEAR(sum_interior_speed / static_cast<double>(interior_beads), continuity,
+              0.05 * continuity);
 }
 
 }  // namespace
