@@ -571,7 +571,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
       if (unknown[j] >= 0) {
         entries.emplace_back(row, unknown[j], c);
       } else if (p_.is_fluid(j)) {
-        known += c * surface_pressure;  // a dry wall particle: p = 0
+        known += c * surface_pressure;  // a free-surface particle (a dry wall particle has 0)
       }
     }
     if (!volume_form) divergence /= rho_i;
