@@ -63,8 +63,11 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
 
 template <int D>
 std::vector<std::string> IsphSolver<D>::active_terms() const {
-  std::vector<std::string> terms{"gravity",
-                                 "pressure projection (PPE: " + ppe_solver_name(s_.solver) + ")"};
+  std::string projection = "pressure projection (PPE: " + ppe_solver_name(s_.solver) +
+                           "; gradient: " + (s_.corrected_gradient ? "corrected" : "Eq. 14");
+  if (s_.extrapolated_wall_pressure) projection += "; wall pressure from the Neumann condition";
+  if (s_.half_layer_surface_pressure) projection += "; half-layer surface pressure";
+  std::vector<std::string> terms{"gravity", projection + ")"};
   if (s_.relaxation > 0 || s_.relaxation_time > 0)
     terms.push_back(s_.relaxation_time > 0 ? "density relaxation (Eq. 20, alpha = dt / " +
                                                  std::to_string(s_.relaxation_time) + " s)"
@@ -89,7 +92,15 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
     const auto& in = interaction_->settings();
     terms.push_back(
         "porosity from the solids (Eqs. 21-25, eps >= " + std::to_string(in.porosity_min) + ")");
-    if (in.drag) terms.push_back("drag on the solids and its reaction: " + drag_law_name(*in.drag));
+    if (in.drag) {
+      std::string drag = "drag on the solids and its reaction: " + drag_law_name(*in.drag);
+      if (in.coupling_width != 1.0) {
+        std::ostringstream width;
+        width << in.coupling_width;
+        drag += " (coupling kernel " + width.str() + " times the fluid's)";
+      }
+      terms.push_back(drag);
+    }
     if (in.buoyancy)
       terms.push_back(
           std::string("buoyancy on the solids: ") +
