@@ -7,9 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "cosim/common/scene_sections.hpp"
-#include "cosim/isph/scene_schema.hpp"
-#include "cosim/isph/scene_setup.hpp"
+#include "solver_from_text.hpp"
 
 namespace cosim::isph {
 namespace {
@@ -27,9 +25,7 @@ fluid:
   regions:
     - {min: [0, 0], max: [0.1, 0.1]}
 )";
-  return build_solver<2>(scene::Scene::parse(
-      text, "column.yaml",
-      scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
+  return solver_from(text, "column.yaml");
 }
 
 TEST(BoundaryPressure, NeumannWallsAndHalfLayerSurfaceGiveTheHydrostaticFieldAtOnce) {

@@ -3,18 +3,10 @@
 
 #include <string>
 
-#include "cosim/common/scene_sections.hpp"
-#include "cosim/isph/scene_schema.hpp"
-#include "cosim/isph/scene_setup.hpp"
+#include "solver_from_text.hpp"
 
 namespace cosim::isph {
 namespace {
-
-// A 2D fluid solver from a scene's text (`name` is the file name the errors quote).
-IsphSolver<2> solver_from(const std::string& text, const std::string& name) {
-  return build_solver<2>(scene::Scene::parse(
-      text, name, scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid"))));
-}
 
 IsphSolver<2> build(const std::string& tank_width) {
   const std::string text = R"(dimension: 2
