@@ -67,6 +67,12 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
                            "; gradient: " + (s_.corrected_gradient ? "corrected" : "Eq. 14");
   if (s_.extrapolated_wall_pressure) projection += "; wall pressure from the Neumann condition";
   if (s_.half_layer_surface_pressure) projection += "; half-layer surface pressure";
+  std::vector<std::string> warnings;
+  if (s_.half_layer_surface_pressure && !s_.corrected_gradient)
+    warnings.push_back(
+        "WARNING: fluid.surface_pressure: half_layer with the symmetric gradient (Eq. 14), which "
+        "turns the surface's constant pressure into a push on surface particles; name "
+        "pressure_gradient: corrected with it");
   std::vector<std::string> terms{"gravity", projection + ")"};
   if (s_.relaxation > 0 || s_.relaxation_time > 0)
     terms.push_back(s_.relaxation_time > 0 ? "density relaxation (Eq. 20, alpha = dt / " +
@@ -110,6 +116,7 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
   if (s_.shifting > 0)
     terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
   if (s_.adaptive_smoothing) terms.push_back("smoothing length following the particle volume");
+  terms.insert(terms.end(), warnings.begin(), warnings.end());
   return terms;
 }
 

@@ -100,7 +100,9 @@ scene::Key fluid_section_schema() {
       Key::choice("surface_pressure", {"zero", "half_layer"})
           .fallback("zero")
           .meaning("Dirichlet value of the free-surface particles: zero, or rho0 |g| dx / 2, the "
-                   "weight of the half spacing of water above a surface particle's centre"));
+                   "weight of the half spacing of water above a surface particle's centre (with "
+                   "pressure_gradient: corrected; Eq. 14 turns the constant into a push at the "
+                   "surface)"));
   keys.push_back(Key::boolean("viscosity")
                      .fallback("true")
                      .meaning("compute the viscous term (Eq. 15) with kinematic_viscosity"));

@@ -73,5 +73,19 @@ TEST(BoundaryPressure, HalfLayerSurfaceLiftsTheFieldByHalfASpacing) {
   }
 }
 
+// The half layer belongs with the corrected gradient: with Eq. 14 the log warns.
+TEST(BoundaryPressure, HalfLayerWithTheSymmetricGradientIsAWarning) {
+  auto count_warnings = [](const IsphSolver<2>& solver) {
+    int n = 0;
+    for (const auto& term : solver.active_terms())
+      n += term.find("WARNING: fluid.surface_pressure: half_layer") != std::string::npos;
+    return n;
+  };
+  EXPECT_EQ(count_warnings(still_column("  surface_pressure: half_layer")), 1);
+  EXPECT_EQ(count_warnings(
+                still_column("  pressure_gradient: corrected\n  surface_pressure: half_layer")),
+            0);
+}
+
 }  // namespace
 }  // namespace cosim::isph
