@@ -67,12 +67,6 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
                            "; gradient: " + (s_.corrected_gradient ? "corrected" : "Eq. 14");
   if (s_.extrapolated_wall_pressure) projection += "; wall pressure from the Neumann condition";
   if (s_.half_layer_surface_pressure) projection += "; half-layer surface pressure";
-  std::vector<std::string> warnings;
-  if (s_.half_layer_surface_pressure && !s_.corrected_gradient)
-    warnings.push_back(
-        "WARNING: fluid.surface_pressure: half_layer with the symmetric gradient (Eq. 14), which "
-        "turns the surface's constant pressure into a push on surface particles; name "
-        "pressure_gradient: corrected with it");
   std::vector<std::string> terms{"gravity", projection + ")"};
   if (s_.relaxation > 0 || s_.relaxation_time > 0)
     terms.push_back(s_.relaxation_time > 0 ? "density relaxation (Eq. 20, alpha = dt / " +
@@ -116,7 +110,11 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
   if (s_.shifting > 0)
     terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) + ")");
   if (s_.adaptive_smoothing) terms.push_back("smoothing length following the particle volume");
-  terms.insert(terms.end(), warnings.begin(), warnings.end());
+  if (s_.half_layer_surface_pressure && !s_.corrected_gradient)
+    terms.push_back(
+        "WARNING: fluid.surface_pressure: half_layer with the symmetric gradient (Eq. 14), which "
+        "turns the surface's constant pressure into a push on surface particles; name "
+        "pressure_gradient: corrected with it");
   return terms;
 }
 
@@ -427,7 +425,6 @@ template <int D>
 void IsphSolver<D>::predict(double dt) {
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
   const std::size_t nf = p_.fluid_count;
-  const bool porous_medium = porous();
   predicted_.resize(p_.size());
   for (std::size_t j = nf; j < p_.size(); ++j) predicted_[j] = wall_velocity(p_.moving_wall[j]);
   if (s_.smagorinsky) {
@@ -457,7 +454,7 @@ void IsphSolver<D>::predict(double dt) {
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < nf; ++i) {
         const double eps = p_.porosity[i];
-        const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
+        const double cr = coefficient_cr(i);
         const double rho_i = kernel_density_[i];
         Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar
         for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
@@ -478,7 +475,7 @@ void IsphSolver<D>::predict(double dt) {
   const bool reaction = !reaction_.empty();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
-    const double cr = porous_medium ? inertia_coefficient(p_.porosity[i]) : 1.0;
+    const double cr = coefficient_cr(i);
     Vec<D> rate = s_.gravity / cr;  // (eps / C_r) g / eps
     // Eq. 11 through the solids: the reaction of their drag per unit fluid mass, divided by eps
     // like the pressure and gravity terms of Eq. 6 (docs/coupling.md): then a steady flow
@@ -512,7 +509,6 @@ void IsphSolver<D>::solve_pressure(double dt) {
   auto t0 = Clock::now();
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
   const double rho0 = s_.density;
-  const bool porous_medium = porous();
   const bool volume_form = solids_present();
   // Without the scaling a CFL-cut step and a density error feed each other: the relaxation's
   // kick alpha delta h / dt raises the speed, the CFL limit cuts the step again (the dam break
@@ -597,7 +593,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     // projection makes room for them instead of leaving it to the relaxation term.
     if (!porosity_rate_.empty() && i < p_.fluid_count) divergence += porosity_rate_[i];
     entries.emplace_back(row, row, diagonal);
-    const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
+    const double cr = coefficient_cr(i);
     // Eq. 20
     const double source =
         cr / eps * (target / dt * divergence + alpha * eps * (target - p_.density[i]) / (dt * dt));
@@ -719,7 +715,6 @@ void IsphSolver<D>::release_enclosed_groups() {
 template <int D>
 void IsphSolver<D>::correct(double dt) {
   const double rho0 = s_.density;
-  const bool porous_medium = porous();
   double max_speed = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : max_speed)
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {
@@ -750,7 +745,7 @@ void IsphSolver<D>::correct(double dt) {
       }
       grad *= rho_i;
     }
-    const double cr = porous_medium ? inertia_coefficient(eps) : 1.0;
+    const double cr = coefficient_cr(i);
     p_.velocity[i] = predicted_[i] - dt * (eps / cr) * grad / (eps * rho0);  // Eq. 6: rho_bar
     max_speed = std::max(max_speed, p_.velocity[i].norm() / eps);
   }
