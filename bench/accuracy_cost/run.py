@@ -14,12 +14,10 @@ Cases and their references:
   dam_break        mean |x_front / x_MM - 1| at T = 1.22, 2.00, 2.55   Martin & Moyce (1952)
   settling         |v_terminal / v_SN - 1| (3D, Re about 100)           Schiller-Naumann sphere
   restitution      |e_measured / e - 1| (bead on a wall, e = 0.5)       the scene's e
+  packed_bed       |grad p_interior / Ergun - 1| (kinematic bed, 2D)    Ergun (1952)
   glass_bead       RMS gap of water and bead fronts to the finest run   self-convergence
 Knobs: particle spacing, dt and CFL number, PPE solver and tolerance, kernel and h/dx, drag
-law, coupling scheme, DEM steps per contact and integrator.
-The packed bed (Ergun) is not swept: its bed is moved kinematically by the in-process test
-(validation.coupled.PackedBed), which no scene can express, and the model misses it by +55 %
-at every setting tried (docs/validation.md).
+law, coupling scheme and width, DEM steps per contact and integrator, the start's relaxation.
 
   bench/accuracy_cost/run.py --quick        about 5 minutes on 2 cores (full: about 9)
   bench/accuracy_cost/run.py                the full sweep (docs/accuracy-cost.md: run time)
@@ -190,6 +188,37 @@ def restitution_error(run, scene):
     return abs(e / scene["solid"]["contact"]["restitution"] - 1.0)
 
 
+def packed_bed_error(run, scene):
+    """Pressure gradient inside the bed less the hydrostatic part, between a quarter and three
+    quarters of its length (as validation.coupled.PackedBed), mean over the frames from 0.1 s,
+    against Ergun's for the bed's lattice porosity (touching beads on a square lattice in a
+    slab one diameter deep: eps = 1 - pi / 6) at the superficial speed of the bed."""
+    fluid = scene["fluid"]
+    rho = fluid.get("density", 1000.0)
+    mu = rho * fluid["kinematic_viscosity"]
+    dx = fluid["particle_spacing"]
+    bed = scene["solid"]["fill"][0]
+    d, speed = bed["diameter"], abs(bed["velocity"][1])
+    eps = 1.0 - math.pi / 6.0
+    ergun = 150 * mu * (1 - eps) ** 2 * speed / (eps**3 * d * d) + \
+        1.75 * (1 - eps) * rho * speed**2 / (eps**3 * d)
+    solid = dict(run_frames.frames(run, "solid"))
+    gradients = []
+    for t, path in run_frames.frames(run, "fluid"):
+        if t < 0.1 - 1e-9:
+            continue
+        xs, fs, _ = run_frames.read_frame(solid[min(solid, key=lambda s: abs(s - t))])
+        lo = np.min(xs[:, 1] - 0.5 * fs["diameter"])
+        hi = np.max(xs[:, 1] + 0.5 * fs["diameter"])
+        quarter = 0.25 * (hi - lo)
+        x, fields, keep = run_frames.read_frame(path)
+        y, p = x[keep, 1], fields["pressure"][keep]
+        low = np.abs(y - (lo + quarter)) < dx
+        high = np.abs(y - (hi - quarter)) < dx
+        gradients.append((p[low].mean() - p[high].mean()) / (y[high].mean() - y[low].mean()) - rho * G)
+    return abs(float(np.mean(gradients)) / ergun - 1.0)
+
+
 def front_series(run, scene):
     d = scene["solid"]["fill"][0]["diameter"]
     return np.array(run_frames.coupled_fronts(run, scene["fluid"]["particle_spacing"], d))
@@ -204,6 +233,7 @@ def sweeps(quick):
     st = "configs/validation/coupled_settling_sphere.yaml"
     ri = "configs/validation/dem_wall_impact.yaml"
     gb = "configs/glass_bead_dam_break.yaml"
+    pb = "configs/validation/coupled_packed_bed.yaml"
     pick = (lambda q, f: q) if quick else (lambda q, f: f)
     out = {}
     out["hydrostatic"] = (hs, hydrostatic_error, "RMS pressure error / rho g H (1.5-2 s)", [
@@ -229,6 +259,7 @@ def sweeps(quick):
         *[("drag", law, {"fluid.interaction.drag": law}) for law in pick(["akbari"], ["akbari", "blended"])],
         *[("scheme", s, {"coupling.scheme": s}) for s in ["parallel"]],
         *[("dt", dt, {"time.dt": dt}) for dt in pick([1e-3], [4e-3, 1e-3, 5e-4])],
+        *[("coupling_width", c, {"fluid.interaction.coupling_width": c}) for c in pick([1], [1, 1.5, 3])],
     ])
     # One coupling step over the whole contact, so the DEM's own step (t_c / N) sets the error.
     one_step = {"time.dt": 2e-3, "output.frame_interval": 0}
@@ -238,6 +269,21 @@ def sweeps(quick):
         *[("integrator", "symplectic_euler_N%d" % n, {**one_step, "solid.integrator": "symplectic_euler",
                                               "solid.steps_per_contact": n})
           for n in pick([10, 50], [5, 10, 20, 50, 100])],
+    ])
+    # A frame every 5 coupling steps: the gradient's noise between frames averages out.
+    frames = {"output.frame_interval": 5e-4}
+    out["packed_bed"] = (pb, packed_bed_error, "|grad p / Ergun - 1| inside the bed", [
+        *[("particle_spacing", dx, {**frames, "fluid.particle_spacing": dx})
+          for dx in pick([0.0018], [0.00216, 0.0018])],
+        *[("drag", law, {**frames, "fluid.interaction.drag": law})
+          for law in pick(["blended"], ["blended", "akbari"])],
+        *[("initial_relaxation_tolerance", tol,
+           {**frames, "fluid.interaction.initial_relaxation_tolerance": tol})
+          for tol in pick([0.05], [0.05, 0.002])],
+        *[("scheme", s, {**frames, "coupling.scheme": s}) for s in ["parallel"]],
+        *[("ppe_tolerance", tol, {**frames, "fluid.ppe.tolerance": tol})
+          for tol in pick([1e-4], [1e-4, 1e-6])],
+        *[("smoothing_ratio", r, {**frames, "fluid.smoothing_ratio": r}) for r in pick([], [1.6])],
     ])
     out["glass_bead"] = (gb, None, "RMS front gap to the finest run / column width", [
         # Coarser than 3 mm the 9 mm gate is thinner than its three particle layers.
@@ -250,7 +296,8 @@ def sweeps(quick):
 
 
 # Settings every run of a case shares with its base run.
-plan_base_overrides = {"restitution": {"time.dt": 2e-3, "output.frame_interval": 0}}
+plan_base_overrides = {"restitution": {"time.dt": 2e-3, "output.frame_interval": 0},
+                       "packed_bed": {"output.frame_interval": 5e-4}}
 
 
 def glass_bead_errors(results):
@@ -272,6 +319,7 @@ def glass_bead_errors(results):
 # Error a user might aim for on each case: the table lists the cheapest run reaching each.
 TARGETS = {"hydrostatic": [0.02, 0.01, 0.005], "dam_break": [0.15, 0.10, 0.05],
            "settling": [0.10, 0.05, 0.02], "restitution": [0.01, 0.001],
+           "packed_bed": [0.10, 0.05, 0.02],
            "glass_bead": [0.10, 0.05, 0.02]}
 # Knob -> the step size it sets, for the observed order error ~ size^p.
 # Knob -> (scene key, the step size it sets), for the observed order error ~ size^p.

@@ -4,8 +4,9 @@
 # above, so the liquid it displaces passes up through it at the superficial relative velocity V
 # (Re_p = 0.27).
 # validation.coupled.PackedBed.PressureDropMatchesErgun: the pressure gradient inside the bed,
-# less the hydrostatic part, within 5 % of Ergun's (drag: ergun_wen_yu). The beads are moved by the test
-# (a kinematic bed); the solid section only places them.
+# less the hydrostatic part, within 5 % of Ergun's (drag: ergun_wen_yu). The bed is kinematic
+# (`fixed` beads keep their `velocity`): the test moves it in-process, `cosim` through the DEM,
+# and bench/accuracy_cost sweeps it.
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.2, dt: 1.0e-3}
@@ -24,10 +25,12 @@ fluid:
   wall_pressure: extrapolated
   regions:
     - {min: [0, 0], max: [0.0324, 0.108]}
-  interaction: {drag: ergun_wen_yu, buoyancy: none}
+  # The bed holds its liquid for the whole run (it moves 2 mm): started at the default 5 %
+  # largest density error the interior reads +10 % and its liquid passes 11 % too fast.
+  interaction: {drag: ergun_wen_yu, buoyancy: none, initial_relaxation_tolerance: 0.01}
 solid:
   executable: dem
   fill:
     - {min: [0, 0.045], max: [0.0324, 0.0774], arrangement: lattice, diameter: 2.7e-3,
-       density: 2500}
+       density: 2500, fixed: true, velocity: [0, -0.01]}
 output: {frame_interval: 0.01}

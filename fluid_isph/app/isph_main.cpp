@@ -71,7 +71,7 @@ class SessionD : public protocol::PartnerSession {
     std::optional<RelaxationResult> relaxed;
     if (solver_.couples_solids() && solids.ids_size() > 0) {
       try {
-        relaxed = solver_.relax_initial_state(200, 0.05);
+        relaxed = solver_.relax_initial_state();
       } catch (const IsphError& e) {
         throw PartnerFailure(v1::Error::CODE_NUMERICAL,
                              std::string("initial relaxation: ") + e.what());

@@ -389,6 +389,12 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
 }
 
 template <int D>
+RelaxationResult IsphSolver<D>::relax_initial_state() {
+  const InteractionSettings in = s_.interaction.value_or(InteractionSettings{});
+  return relax_initial_state(in.initial_relaxation_iterations, in.initial_relaxation_tolerance);
+}
+
+template <int D>
 const SolidExchange<D>& IsphSolver<D>::refresh_exchange() {
   find_neighbours();
   update_porosity();

@@ -201,6 +201,19 @@ scene::Key fluid_section_schema() {
                            "spreads a bead's own reaction over more fluid, which cuts the "
                            "self-induced velocity it reads back (docs/coupling.md); porosity "
                            "keeps the fluid's kernel"),
+              Key::integer("initial_relaxation_iterations")
+                  .at_least(0)
+                  .fallback("200")
+                  .meaning("at the start the fluid particles are moved around the solids "
+                           "(projection steps without gravity, velocities reset) until their "
+                           "density meets eps rho: at most this many iterations"),
+              Key::number("initial_relaxation_tolerance")
+                  .above(0)
+                  .fallback("0.05")
+                  .meaning("the start's relaxation stops once the largest relative density "
+                           "error is below this and the mean below a tenth of it; a flow "
+                           "through a bed that holds its fluid for the whole run needs a "
+                           "tighter start (configs/validation/coupled_packed_bed.yaml)"),
           })
           .meaning("Fluid-solid interaction of the overlap model, computed by the fluid: "
                    "porosity from the solids (Eqs. 21-25), drag and buoyancy on each solid "

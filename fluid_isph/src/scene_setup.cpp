@@ -179,6 +179,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     interaction.porosity_min = in["porosity_min"].as<double>();
     interaction.slab_depth = in["slab_depth"].as<double>();
     interaction.coupling_width = in["coupling_width"].as<double>();
+    interaction.initial_relaxation_iterations = in["initial_relaxation_iterations"].as<int>();
+    interaction.initial_relaxation_tolerance = in["initial_relaxation_tolerance"].as<double>();
     interaction.alpha_c = s.resistance.alpha_c;
     interaction.beta_c = s.resistance.beta_c;
     s.interaction = interaction;

@@ -141,18 +141,22 @@ DemSolver<D>::DemSolver(DemSettings<D> settings, ParticleStore<D> particles, Wal
     const bool fixed = p_.fixed[i] != 0;
     inverse_mass_[i] = fixed ? 0.0 : 1.0 / p_.mass[i];
     inverse_inertia_[i] = fixed ? 0.0 : 1.0 / p_.inertia[i];
-    if (fixed) {
-      p_.velocity[i].setZero();
-      p_.angular_velocity[i].setZero();
-    }
+    // A fixed particle keeps its velocity (inverse mass 0) and does not spin.
+    if (fixed) p_.angular_velocity[i].setZero();
   }
   for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
 }
 
 template <int D>
 double DemSolver<D>::contact_time() const {
-  if (!settings_.contact || p_.size() == 0) return std::numeric_limits<double>::infinity();
-  const double lightest = *std::min_element(p_.mass.begin(), p_.mass.end());
+  // Fixed particles do not count: forces do not move them, and two of them never touch.
+  double lightest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!p_.fixed[i]) lightest = std::min(lightest, p_.mass[i]);
+  }
+  if (!settings_.contact || !std::isfinite(lightest)) {
+    return std::numeric_limits<double>::infinity();
+  }
   // Two of the lightest particles have the smallest reduced mass, half of one (a wall contact
   // has the particle's own mass).
   return settings_.contact->contact_time(0.5 * lightest);
@@ -441,7 +445,7 @@ void DemSolver<D>::compute_forces(double h) {
       };
       WallContact<D> c;
       // Only the planes that were near at the last list build can be within reach (none for a
-      // fixed particle: it does not move, so a wall cannot push it).
+      // fixed particle: forces do not move it, so a wall cannot push it).
       for (std::uint64_t near = near_planes_[i]; near != 0; near &= near - 1) {
         wall_index = static_cast<std::size_t>(std::countr_zero(near));
         if (walls_.planes[wall_index].touch(xi_pos, ri, c, skin)) {
@@ -511,7 +515,7 @@ void DemSolver<D>::update_neighbour_list(double onset_skin) {
     grid_.for_each_near(p_.position[i], [&](int j) {
       const std::size_t other = static_cast<std::size_t>(j);
       if (other <= i) return;  // half list: each pair once, held by its lower index
-      if (p_.fixed[i] && p_.fixed[other]) return;  // neither moves
+      if (p_.fixed[i] && p_.fixed[other]) return;  // forces move neither
       const double reach = p_.radius[i] + p_.radius[other] + skin;
       if ((p_.position[i] - p_.position[other]).squaredNorm() < reach * reach)
         mine.push_back(other);

@@ -56,8 +56,10 @@ scene::Key solid_section_schema() {
                   .fallback("0")
                   .meaning("adds a random U(-jitter, jitter) to each velocity component"),
               Key::boolean("fixed").fallback("false").meaning(
-                  "the region's particles never move (a rough base of glued beads); they touch "
-                  "the others as walls of infinite mass"),
+                  "kinematic particles: forces do not move them, they keep the region's "
+                  "`velocity` (zero: a rough base of glued beads; nonzero: a bed moved through "
+                  "the fluid); they touch the others as walls of infinite mass, and neither "
+                  "each other nor the walls"),
           })
           .fallback("[]")
           .meaning("regions filled with particles; ids follow the largest id of `particles`"));

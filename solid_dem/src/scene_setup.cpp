@@ -242,10 +242,11 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
       fill_lattice<D>(scene, region, key, particles, next_id);
     }
     if (region["fixed"].as<bool>()) {
-      if (scene::as_vec<D>(region["velocity"]) != Vec<D>::Zero() ||
-          region["velocity_jitter"].as<double>() > 0.0) {
+      // Kinematic: every particle of the region keeps the region's velocity (zero: glued).
+      if (region["velocity_jitter"].as<double>() > 0.0) {
         throw DemError(scene.location(region, key) +
-                       "fixed particles do not move: remove velocity and velocity_jitter");
+                       "fixed particles move together at the region's velocity: remove "
+                       "velocity_jitter");
       }
       for (std::size_t i = first; i < particles.size(); ++i) particles.fixed[i] = 1;
     } else {

@@ -32,7 +32,7 @@ struct CoupledRun {
       : solid(std::move(solids)),
         fluid(isph::build_solver<D>(scene, sample_of<D>(solid.particles()))) {
     fluid.set_solids(sample_of<D>(solid.particles()));
-    fluid.relax_initial_state(200, 0.05);
+    fluid.relax_initial_state();
   }
 
   // One coupling step of at most dt_max (s); returns the step taken.

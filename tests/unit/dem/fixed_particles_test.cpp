@@ -51,8 +51,10 @@ TEST(FixedParticles, ABeadReboundsFromAFixedBeadAsFromAWall) {
   }
 }
 
-// A fill region of fixed particles that is given a velocity is refused, naming the region.
-TEST(FixedParticles, AMovingFixedRegionIsRefused) {
+// A fill region of fixed particles keeps its velocity: the beads move rigidly at it whatever
+// the forces (gravity here, and a free bead that lands on them), without spinning. A velocity
+// jitter on such a region is refused, naming the region.
+TEST(FixedParticles, AFixedRegionMovesAtItsVelocity) {
   const std::string text = R"(dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.01, dt: 1.0e-4}
@@ -60,23 +62,45 @@ geometry:
   tank: {min: [0, 0], max: [0.1, 0.1]}
 solid:
   executable: dem
+  particles:
+    - {id: 100, position: [0.0264, 0.0066], velocity: [0, 0], diameter: 2.7e-3, density: 2500}
   fill:
-    - {min: [0, 0], max: [0.05, 0.003], diameter: 2.7e-3, density: 2500, fixed: true,
-       velocity: [0, -0.1]}
-  contact: {stiffness: 1000, restitution: 0.5}
+    - {min: [0.02, 0.002], max: [0.05, 0.005], diameter: 2.7e-3, density: 2500, fixed: true,
+       velocity: [0.05, 0.1], velocity_jitter: 0.01}
+  contact: {stiffness: 1000, restitution: 0.5, friction: 0.3}
 )";
   const auto schema =
       cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema());
   try {
     build_solver<2>(cosim::scene::Scene::parse(text, "fixed.yaml", schema));
-    FAIL() << "the moving fixed region was not refused";
+    FAIL() << "the jittered fixed region was not refused";
   } catch (const DemError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("fixed.yaml:9:7: key 'solid.fill[0]'"), std::string::npos) << what;
-    EXPECT_NE(what.find("fixed particles do not move"), std::string::npos) << what;
+    EXPECT_NE(what.find("fixed.yaml:11:7: key 'solid.fill[0]'"), std::string::npos) << what;
+    EXPECT_NE(what.find("remove velocity_jitter"), std::string::npos) << what;
   }
-  const std::string still =
-      text.substr(0, text.find(",\n       velocity")) + "}\n" + text.substr(text.find("  contact"));
-  const auto solver = build_solver<2>(cosim::scene::Scene::parse(still, "fixed.yaml", schema));
-  EXPECT_EQ(solver.particles().fixed[0], 1);
+  const std::string moving =
+      text.substr(0, text.find(", velocity_jitter")) + "}\n" + text.substr(text.find("  contact"));
+  auto solver = build_solver<2>(cosim::scene::Scene::parse(moving, "fixed.yaml", schema));
+  const ParticleStore<2> start = solver.particles();
+  ASSERT_GT(start.size(), 2u);
+  const cosim::Vec<2> v(0.05, 0.1);
+  const double h = solver.stable_dt();
+  const int steps = static_cast<int>(0.02 / h);
+  for (int k = 0; k < steps; ++k) solver.advance(h, 1);
+  const auto& p = solver.particles();
+  double rise = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.fixed[i]) {
+      rise = p.position[i](1) - start.position[i](1);
+      continue;
+    }
+    EXPECT_EQ(p.velocity[i], v) << "bead " << p.id[i];
+    EXPECT_NEAR((p.position[i] - start.position[i] - steps * h * v).norm(), 0.0, 1e-12)
+        << "bead " << p.id[i];
+    EXPECT_EQ(p.angular_velocity[i], cosim::Spin<2>::Zero()) << "bead " << p.id[i];
+  }
+  // The free bead, just above the bed at the start, would fall 2 mm in free flight; the bed,
+  // rising 2 mm, carries it up instead.
+  EXPECT_GT(rise, 0.0) << "the moving bed did not carry the bead";
 }

@@ -46,14 +46,16 @@ TEST(PackedBed, PressureDropMatchesErgun) {
       "coupled_packed_bed.yaml", cosim::scene::scene_schema(cosim::isph::fluid_section_schema(),
                                                             cosim::dem::solid_section_schema()));
   const auto dem = cosim::dem::build_solver<2>(scene);
-  const double speed = 0.01;  // m/s, the bed's, downwards
+  // m/s, the bed's, downwards: the velocity of its fixed (kinematic) beads
+  const double speed = -dem.particles().velocity[0](1);
+  ASSERT_TRUE(dem.particles().fixed[0] && speed > 0.0) << "the scene's bed is not kinematic";
   cosim::isph::SolidSample<2> bed;
   const auto& beads = dem.particles();
   double bed_lo = 1e9, bed_hi = -1e9;
   for (std::size_t k = 0; k < beads.size(); ++k) {
     bed.id.push_back(beads.id[k]);
     bed.position.push_back(beads.position[k]);
-    bed.velocity.emplace_back(0.0, -speed);
+    bed.velocity.push_back(beads.velocity[k]);
     bed.diameter.push_back(2.0 * beads.radius[k]);
     bed.density.push_back(beads.density[k]);
     bed_lo = std::min(bed_lo, beads.position[k](1) - beads.radius[k]);
@@ -61,7 +63,7 @@ TEST(PackedBed, PressureDropMatchesErgun) {
   }
   auto fluid = cosim::isph::build_solver<2>(scene, bed);
   fluid.set_solids(bed);
-  fluid.relax_initial_state(200, 0.01);
+  fluid.relax_initial_state();
   const double dx = fluid.settings().spacing, rho = fluid.settings().density;
   const double mu = rho * fluid.settings().viscosity, g = 9.81, d = 2.0 * beads.radius[0];
   const double dt = 1e-3, t_end = 0.2;

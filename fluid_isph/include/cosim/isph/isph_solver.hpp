@@ -164,6 +164,8 @@ class IsphSolver {
   // `tolerance` of eps rho everywhere and within a tenth of it on average, or for
   // `max_iterations`: the start of a scene whose lattice was thinned by the solids.
   RelaxationResult relax_initial_state(int max_iterations, double tolerance);
+  // The same with the scene's `fluid.interaction.initial_relaxation_*` (a coupled scene).
+  RelaxationResult relax_initial_state();
   // Fluid force on each solid at the current state (the Init reply of the parallel scheme).
   const SolidExchange<D>& refresh_exchange();
   // Force on each solid from the last step, in the order of the solids given, and the reaction

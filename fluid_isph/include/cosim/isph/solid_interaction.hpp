@@ -81,6 +81,11 @@ struct InteractionSettings {
   // reaction, over the fluid's: above 1 a bead's own reaction is spread over more fluid and
   // averaged out of the velocity it reads (the self-induced velocity, docs/coupling.md).
   double coupling_width = 1.0;
+  // The start's relaxation of the fluid around the solids (IsphSolver::relax_initial_state)
+  // stops after this many iterations, or once the largest |rho / (eps rho0) - 1| is below the
+  // tolerance and the mean below a tenth of it.
+  int initial_relaxation_iterations = 200;
+  double initial_relaxation_tolerance = 0.05;
 };
 
 // The solids as the fluid sees them (from the protocol's SolidState).

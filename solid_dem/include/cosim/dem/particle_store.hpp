@@ -57,7 +57,7 @@ struct ParticleStore {
     force.push_back(Vec<D>::Zero());
     torque.push_back(Spin<D>::Zero());
     external_force.push_back(Vec<D>::Zero());
-    fixed.push_back(is_fixed);  // the solver holds its velocity at zero
+    fixed.push_back(is_fixed);  // kinematic: the solver keeps its velocity, forces or not
   }
 };
 
