@@ -2,7 +2,8 @@
 # Angle of repose by the fixed-funnel method: the 2D scene of validation.dem.Pile (and its two
 # variants) and the 3D scene (and its frictional variant), results appended to
 # bench/results/dem_pile.csv; the figures docs/figures/pile_2d.png and pile_3d.png. About 25
-# minutes on 2 cores (the 3D pours take 8 minutes each).
+# minutes on 2 cores (the 3D pours take 8 minutes each), plus 16 pours of the 2D scene over
+# seeds (about 4 minutes).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="$root/bench/results"
@@ -25,3 +26,19 @@ pile "$tmp/dem_pile_3d_mu05.yaml"
   -o "$root/docs/figures/pile_2d.png"
 "$root/scripts/plot" heap "$out/dem_pile_3d_beads.csv" --scene "$v/dem_pile_3d.yaml" \
   -o "$root/docs/figures/pile_3d.png"
+# The 2D heap of 700 discs is granular (one pour's flanks differ by several degrees): the angle
+# over SEEDS pours (default 16), with its standard error, in bench/results/dem_pile_seeds.csv.
+rm -f "$out/dem_pile_seeds.csv"
+for seed in $(seq 1 "${SEEDS:-16}"); do
+  sed "s/seed: 7}/seed: $seed}/" "$v/dem_pile.yaml" > "$tmp/dem_pile_seed_$seed.yaml"
+  "$root/build/bin/dem_pile" "$tmp/dem_pile_seed_$seed.yaml" --threads "${THREADS:-2}" \
+    --csv "$out/dem_pile_seeds.csv"
+done
+python3 - "$out/dem_pile_seeds.csv" <<'PY'
+import csv, math, sys
+a = [float(r["angle_deg"]) for r in csv.DictReader(open(sys.argv[1]))]
+m = sum(a) / len(a)
+sd = math.sqrt(sum((x - m) ** 2 for x in a) / (len(a) - 1)) if len(a) > 1 else float("nan")
+print("2D angle of repose over %d pours: mean %.1f deg, standard deviation %.1f, standard error "
+      "%.1f, range %.1f-%.1f" % (len(a), m, sd, sd / math.sqrt(len(a)), min(a), max(a)))
+PY
