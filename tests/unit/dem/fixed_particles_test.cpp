@@ -104,3 +104,24 @@ solid:
   // rising 2 mm, carries it up instead.
   EXPECT_GT(rise, 0.0) << "the moving bed did not carry the bead";
 }
+
+// The step's contact limit counts only the beads that forces move: a light fixed bead does not
+// shorten it (its contact with a free bead has the free bead's mass), and fixed beads alone set
+// no limit.
+TEST(FixedParticles, TheContactTimeCountsOnlyTheFreeBeads) {
+  DemSettings<2> s;
+  ContactLaw law;
+  law.normal_stiffness = 1000.0;
+  law.restitution = 0.5;
+  s.contact = law;
+  auto solver_of = [&](bool with_free, bool with_fixed) {
+    ParticleStore<2> p;
+    if (with_fixed) p.add(1, cosim::Vec<2>(0.0, 0.0), cosim::Vec<2>::Zero(), 1e-3, 2500, true);
+    if (with_free) p.add(2, cosim::Vec<2>(0.0, 0.01), cosim::Vec<2>::Zero(), 3e-3, 2500);
+    return DemSolver<2>(s, std::move(p), {});
+  };
+  const double free_alone = solver_of(true, false).stable_dt();
+  EXPECT_TRUE(std::isfinite(free_alone));
+  EXPECT_EQ(solver_of(true, true).stable_dt(), free_alone);
+  EXPECT_TRUE(std::isinf(solver_of(false, true).stable_dt()));
+}
