@@ -1099,6 +1099,9 @@ void IsphSolver<D>::write_state(io::StateWriter& file) const {
   file.put("pressure", p_.pressure);
   file.put("mass", p_.mass);
   file.put("eddy_viscosity", eddy_viscosity_);
+  // The next step's neighbour search sizes each kernel from the porosity of this one
+  // (adaptive smoothing), so the porosity is state too.
+  file.put("porosity", p_.porosity);
 }
 
 template <int D>
@@ -1120,9 +1123,21 @@ void IsphSolver<D>::read_state(const io::StateReader& file) {
     throw IsphError("checkpoint '" + file.path() + "': pressure has the wrong size");
   }
   // Porosity and density follow from the positions; recompute them as a step would.
+  std::vector<double> porosity;
+  if (file.has("porosity")) {  // checkpoints before session 9 lack it
+    porosity = file.doubles("porosity");
+    if (porosity.size() != p_.size())
+      throw IsphError("checkpoint '" + file.path() + "': porosity has the wrong size");
+    p_.porosity = porosity;
+  }
+  const std::vector<double> mass = p_.mass;
   find_neighbours();
   update_porosity();
   update_density_and_surface();
+  // The state the interrupted run held after its step: its next neighbour search sizes the
+  // kernels from these (adaptive smoothing), and boundary masses follow the porosity.
+  if (!porosity.empty()) p_.porosity = std::move(porosity);
+  p_.mass = mass;
 }
 
 template class IsphSolver<2>;

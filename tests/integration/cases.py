@@ -364,6 +364,23 @@ def restart_dem_fixed_bitwise(bindir):
     split.cleanup()
 
 
+def restart_kinematic_bed_bitwise(bindir):
+    """Fixed beads with a velocity (a bed moved through the fluid) with the real fluid: both
+    partners resume bitwise, and the beads have moved exactly at their velocity (kinematic: the
+    drag the fluid sends them does not move them)."""
+    straight, split = _straight_and_split(bindir, "kinematic_bed.yaml", 150)
+    for role in ("fluid", "solid"):
+        same_bits(straight.final_state(role), split.final_state(role), role + " final checkpoint")
+    start = read_h5(os.path.join(straight.run_dir, "frames", "solid_000000.h5"))
+    end = straight.final_state("solid")
+    drop = start["position"][:, 1] - end["position"].reshape(-1, 2)[:, 1]  # frames hold x, y, z
+    check(np.all(np.abs(drop - 0.01 * 0.02) < 1e-12), "the bed did not move at 10 mm/s: %s" % drop[:4])
+    check(np.all(end["velocity"].reshape(-1, 2)[:, 1] == -0.01), "a bed bead changed its velocity")
+    check(np.any(straight.metrics()["fluidppe_iterations"] > 0), "the fluid did not run")
+    straight.cleanup()
+    split.cleanup()
+
+
 def integration_dem_subcycles(bindir):
     run = Run(bindir, "dem_column.yaml")
     run()
