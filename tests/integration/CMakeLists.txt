@@ -24,6 +24,7 @@ set(CASES
   restart_dem_bitwise
   restart_dem_fixed_bitwise
   restart_kinematic_bed_bitwise
+  restart_every_scene_bitwise
   integration_dem_subcycles
   fault_dem_initial_overlap
   fault_dem_step_above_limit

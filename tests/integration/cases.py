@@ -381,6 +381,46 @@ def restart_kinematic_bed_bitwise(bindir):
     split.cleanup()
 
 
+# Every scene the project ships also runs as a restart test (as SPHinXsys runs its examples):
+# 40 steps straight, and 20 steps, a checkpoint, a resume and 20 more, must end in the same bits
+# for every partner. The 3D glass-bead dam break is left out (84 s for 40 steps at its full
+# size); its physics is that of the 2D scene.
+RESTART_SCENES = sorted(
+    [os.path.join("configs", f) for f in os.listdir(os.path.join(ROOT, "configs")) if f.endswith(".yaml")] +
+    [os.path.join("configs", "validation", f)
+     for f in os.listdir(os.path.join(ROOT, "configs", "validation")) if f.endswith(".yaml")] +
+    [os.path.join("tests", "stability", "scenes", f)
+     for f in os.listdir(os.path.join(ROOT, "tests", "stability", "scenes")) if f.endswith(".yaml")])
+RESTART_SKIPPED = {os.path.join("configs", "glass_bead_dam_break_3d.yaml")}
+
+
+def restart_every_scene_bitwise(bindir):
+    failures = []
+    for scene in RESTART_SCENES:
+        if scene in RESTART_SKIPPED:
+            continue
+        path = os.path.join(ROOT, scene)
+        straight = Run(bindir, path, "straight")
+        straight("--stop-at-step", "40")
+        straight.expect_exit(0)
+        split = Run(bindir, path, "split")
+        split("--stop-at-step", "20")
+        split.expect_exit(0)
+        split("--stop-at-step", "40", restart=split.latest_manifest())
+        split.expect_exit(0)
+        split.expect_log("restored step 20")
+        roles = yaml.safe_load(open(straight.latest_manifest()))["partners"]
+        check(roles, "%s: no partner in the checkpoint" % scene)
+        for role in roles:
+            try:
+                same_bits(straight.final_state(role), split.final_state(role), "%s, %s" % (scene, role))
+            except AssertionError as e:
+                failures.append(str(e).split("\n")[0])
+        straight.cleanup()
+        split.cleanup()
+    check(not failures, "resumed runs differ from uninterrupted ones:\n" + "\n".join(failures))
+
+
 def integration_dem_subcycles(bindir):
     run = Run(bindir, "dem_column.yaml")
     run()
