@@ -286,9 +286,17 @@ def sweeps(quick):
         *[("smoothing_ratio", r, {**frames, "fluid.smoothing_ratio": r}) for r in pick([], [1.6])],
     ])
     out["glass_bead"] = (gb, None, "RMS front gap to the finest run / column width", [
-        # Coarser than 3 mm the 9 mm gate is thinner than its three particle layers.
-        *[("particle_spacing", dx, {"fluid.particle_spacing": dx})
+        # Coarser than 3 mm the 9 mm gate is thinner than its three particle layers. The
+        # coupling kernel keeps its width in metres (that of the 3 mm run, 1.3 x 3 mm) as the
+        # fluid is refined: unresolved coupling averages over a few beads, and with the fluid's
+        # own kernel the finer runs resolve single beads and converge to other physics
+        # (docs/accuracy-cost.md).
+        *[("particle_spacing", dx, {"fluid.particle_spacing": dx,
+                                    "fluid.interaction.coupling_width": round(0.003 / dx, 6)})
           for dx in pick([0.003, 0.002], [0.003, 0.002, 0.0015])],
+        *[("particle_spacing_own_kernel", dx, {"fluid.particle_spacing": dx})
+          for dx in pick([], [0.0015])],
+        *[("coupling_width", c, {"fluid.interaction.coupling_width": c}) for c in pick([], [2])],
         *[("scheme", "parallel", {"coupling.scheme": "parallel"})],
         *[("drag", "ergun_wen_yu", {"fluid.interaction.drag": "ergun_wen_yu"})],
     ])
