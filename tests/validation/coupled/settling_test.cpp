@@ -60,6 +60,21 @@ TEST(SettlingSphere, ReynoldsNumber100WithinFivePercent) {
   EXPECT_NEAR(s.measured, s.expected, 0.05 * s.expected);
 }
 
+// The paper's bead in water (nu = 1e-6 m^2/s): terminal speed about 0.343 m/s, Re about 930,
+// within 2 % of Schiller-Naumann (issue 5). The tank is made taller (0.14 m) so that the bead
+// falls 0.15 s at its terminal speed and still ends 12 d above the floor.
+TEST(SettlingSphere, GlassBeadInWaterWithinTwoPercent) {
+  const Settling s =
+      settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 1.0e-6"},
+              {"end: 0.25", "end: 0.30"},
+              {"max: [0.03, 0.03, 0.08]", "max: [0.03, 0.03, 0.14]"},
+              {"max: [0.03, 0.03, 0.08]", "max: [0.03, 0.03, 0.14]"},
+              {"position: [0.015, 0.015, 0.065]", "position: [0.015, 0.015, 0.125]"}});
+  report("glass bead in water (Re ~ 930), ergun_wen_yu, dx = d", s);
+  EXPECT_NEAR(s.expected, 0.343, 0.002) << "not the paper's bead in water";
+  EXPECT_NEAR(s.measured, s.expected, 0.02 * s.expected);
+}
+
 TEST(SettlingSphere, ReynoldsNumber10) {
   const Settling s = settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 3.0e-5"}});
   report("Re ~ 10, ergun_wen_yu, dx = d", s);
