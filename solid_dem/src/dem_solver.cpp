@@ -143,6 +143,7 @@ DemSolver<D>::DemSolver(DemSettings<D> settings, ParticleStore<D> particles, Wal
     inverse_inertia_[i] = fixed ? 0.0 : 1.0 / p_.inertia[i];
     // A fixed particle keeps its velocity (inverse mass 0) and does not spin.
     if (fixed) p_.angular_velocity[i].setZero();
+    if (fixed && p_.velocity[i] != Vec<D>::Zero()) kinematic_.push_back(i);
   }
   for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
 }
@@ -690,6 +691,20 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
   const double evaluations = std::max(1u, force_evaluations_);
   wall_force_ = wall_force_sum_ / evaluations;
   moving_wall_force_ = moving_wall_force_sum_ / evaluations;
+  // No wall stops a moving fixed particle: one that has left the tank ends the run.
+  for (const std::size_t i : kinematic_) {
+    for (const auto& plane : walls_.planes) {
+      const double distance = (p_.position[i] - plane.point).dot(plane.normal);
+      if (distance >= -p_.radius[i]) continue;
+      std::ostringstream text;
+      text << "DEM particle id " << p_.id[i] << " (fixed, moving at "
+           << to_string<D>(p_.velocity[i]) << " m/s) has left the tank through wall '" << plane.name
+           << "' at step " << steps_ << " (t = " << time_
+           << " s); likely cause: the run is longer than the bed's "
+           << "travel inside the tank (shorten time.end or slow the region's velocity)";
+      throw DemError(text.str());
+    }
+  }
 }
 
 template <int D>

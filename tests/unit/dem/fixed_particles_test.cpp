@@ -125,3 +125,34 @@ TEST(FixedParticles, TheContactTimeCountsOnlyTheFreeBeads) {
   EXPECT_EQ(solver_of(true, true).stable_dt(), free_alone);
   EXPECT_TRUE(std::isinf(solver_of(false, true).stable_dt()));
 }
+
+// No wall stops a moving fixed particle, so one that leaves the tank stops the run with a
+// message naming it and the wall.
+TEST(FixedParticles, AMovingFixedBeadThatLeavesTheTankStopsTheRun) {
+  const std::string text = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.1, dt: 1.0e-4}
+geometry:
+  tank: {min: [0, 0], max: [0.1, 0.1]}
+solid:
+  executable: dem
+  fill:
+    - {min: [0.02, 0.002], max: [0.03, 0.005], diameter: 2.7e-3, density: 2500, fixed: true,
+       velocity: [0, -0.5]}
+  contact: {stiffness: 1000, restitution: 0.5}
+)";
+  const auto schema =
+      cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema());
+  auto solver = build_solver<2>(cosim::scene::Scene::parse(text, "exit.yaml", schema));
+  double t = 0.0;
+  try {
+    for (; t < 0.1; t += 1e-4) solver.advance(1e-4, 1);
+    FAIL() << "the bead left the tank unnoticed";
+  } catch (const DemError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("has left the tank through wall"), std::string::npos) << what;
+    EXPECT_NE(what.find("particle id 0"), std::string::npos) << what;
+    // Its centre is a radius below the floor after (3.35 + 1.35) mm / 0.5 m/s = 9.4 ms.
+    EXPECT_NEAR(t, 9.4e-3, 2e-4);
+  }
+}

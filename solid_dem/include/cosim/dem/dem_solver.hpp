@@ -147,7 +147,8 @@ class DemSolver {
   double list_skin_ = 0.0;
   ContactHistory<D> history_;
   std::vector<double> inverse_mass_, inverse_inertia_;  // 1/kg, 1/(kg m^2): masses are fixed
-  std::vector<Vec<D>> predicted_velocity_;              // scratch of compute_forces
+  std::vector<std::size_t> kinematic_;  // fixed particles with a velocity: checked against the tank
+  std::vector<Vec<D>> predicted_velocity_;  // scratch of compute_forces
   std::vector<Spin<D>> predicted_spin_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
