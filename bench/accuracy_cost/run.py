@@ -78,11 +78,16 @@ def run_scene(base, overrides, folder):
     os.makedirs(os.path.dirname(folder), exist_ok=True)
     scene_path = folder + ".yaml"
     text = yaml.safe_dump(scene, sort_keys=False)
-    cost_path = folder + ".cost"
-    if REUSE and os.path.exists(cost_path) and os.path.exists(scene_path) and \
-            open(scene_path).read() == text:
-        wall, rss = (float(v) for v in open(cost_path).read().split())
-        return finish(folder, wall, rss, scene)
+    cost_path, failed_path = folder + ".cost", folder + ".failed"
+    if REUSE and os.path.exists(scene_path) and open(scene_path).read() == text:
+        if os.path.exists(cost_path):
+            wall, rss = (float(v) for v in open(cost_path).read().split())
+            return finish(folder, wall, rss, scene)
+        if os.path.exists(failed_path):  # a run that stopped is a result too
+            raise RunFailed(folder)
+    for stale in (cost_path, failed_path):
+        if os.path.exists(stale):
+            os.remove(stale)
     with open(scene_path, "w") as f:
         f.write(text)
     start = time.monotonic()
@@ -95,6 +100,7 @@ def run_scene(base, overrides, folder):
     wall = time.monotonic() - start
     log.close()
     if os.waitstatus_to_exitcode(status) != 0:
+        open(failed_path, "w").close()
         raise RunFailed(folder)
     rss = usage.ru_maxrss / 1024.0
     with open(cost_path, "w") as f:
@@ -297,6 +303,9 @@ def sweeps(quick):
         *[("particle_spacing_own_kernel", dx, {"fluid.particle_spacing": dx})
           for dx in pick([], [0.0015])],
         *[("coupling_width", c, {"fluid.interaction.coupling_width": c}) for c in pick([], [2])],
+        # The DEM's substeps per coupling step (t_c / N; not an order knob here: the reference
+        # is the finest fluid, so these measure how far the substeps move the fronts).
+        *[("dem_steps_per_contact", n, {"solid.steps_per_contact": n}) for n in pick([], [10, 40])],
         *[("scheme", "parallel", {"coupling.scheme": "parallel"})],
         *[("drag", "ergun_wen_yu", {"fluid.interaction.drag": "ergun_wen_yu"})],
     ])
