@@ -19,7 +19,7 @@ Cases and their references:
 Knobs: particle spacing, dt and CFL number, PPE solver and tolerance, kernel and h/dx, drag
 law, coupling scheme and width, DEM steps per contact and integrator, the start's relaxation.
 
-  bench/accuracy_cost/run.py --quick        about 5 minutes on 2 cores (full: about 9)
+  bench/accuracy_cost/run.py --quick        about 5.5 minutes on 2 cores (full: about 16)
   bench/accuracy_cost/run.py                the full sweep (docs/accuracy-cost.md: run time)
   bench/accuracy_cost/run.py --cases dam_break,settling
 """
@@ -276,7 +276,8 @@ def sweeps(quick):
                                               "solid.steps_per_contact": n})
           for n in pick([10, 50], [5, 10, 20, 50, 100])],
     ])
-    # A frame every 5 coupling steps: the gradient's noise between frames averages out.
+    # A frame every 0.5 ms (about 7 coupling steps): the gradient's noise between frames
+    # averages out.
     frames = {"output.frame_interval": 5e-4}
     out["packed_bed"] = (pb, packed_bed_error, "|grad p / Ergun - 1| inside the bed", [
         *[("particle_spacing", dx, {**frames, "fluid.particle_spacing": dx})
@@ -338,7 +339,6 @@ TARGETS = {"hydrostatic": [0.02, 0.01, 0.005], "dam_break": [0.15, 0.10, 0.05],
            "settling": [0.10, 0.05, 0.02], "restitution": [0.01, 0.001],
            "packed_bed": [0.10, 0.05, 0.02],
            "glass_bead": [0.10, 0.05, 0.02]}
-# Knob -> the step size it sets, for the observed order error ~ size^p.
 # Knob -> (scene key, the step size it sets), for the observed order error ~ size^p.
 ORDER_KNOBS = {"particle_spacing": ("fluid.particle_spacing", lambda v: float(v)),
                "dt": ("time.dt", lambda v: float(v)),
