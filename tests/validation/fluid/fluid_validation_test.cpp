@@ -1,10 +1,12 @@
 // Fluid validation on the scenes of configs/validation/ (in-process, at CI resolution).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <vector>
 
 #include "../config_scene.hpp"
 #include "cosim/isph/scene_schema.hpp"
@@ -275,4 +277,59 @@ TEST(GateForce, MomentumBalancedWithTheEddyViscosity) {
   const double worst = worst_momentum_imbalance(fluid, 0.2, 1e-3, [](const IsphSolver<2>&) {});
   std::printf("dam break with smagorinsky 0.12: largest momentum imbalance %.2g dt M g\n", worst);
   EXPECT_LT(worst, 1e-9);
+}
+
+// Seepage through a porous layer (configs/validation/isph_porous_seepage.yaml): the water above
+// the layer drains through it. The model's answer (Eq. 6 integrated over the water column, p =
+// 0 at the surface and below the layer) is an ODE for the height H above the layer; the test
+// prints the surface's fall against it and asserts what holds: no particle lost, mass exact,
+// and water passing. Not met (docs/validation.md): the layer passes about a third of the
+// model's rate (its lower face holds the water back).
+TEST(PorousSeepage, DrainsThroughTheLayer) {
+  const auto scene = cosim::validation::load_config("isph_porous_seepage.yaml", schema());
+  auto fluid = build_solver<2>(scene);
+  const auto& p = fluid.particles();
+  const std::size_t n = p.fluid_count;
+  double mass0 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mass0 += p.mass[i];
+  const double top = 0.4, length = 0.1, dx = 0.005, g = 9.81;
+  // The surface: the median over the tank's columns of the top particle above the layer.
+  auto height = [&] {
+    std::vector<double> column_top(20, -1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.position[i](1) < top) continue;
+      const auto c = std::min<std::size_t>(19, static_cast<std::size_t>(p.position[i](0) / dx));
+      column_top[c] = std::max(column_top[c], p.position[i](1));
+    }
+    std::sort(column_top.begin(), column_top.end());
+    return 0.5 * (column_top[9] + column_top[10]) + 0.5 * dx - top;
+  };
+  const double h0 = height();
+  run_to(fluid, 0.3, 1e-3);
+  const double fall = h0 - height();
+  // The ODE with the scene's constants (explicit steps of 1e-5 s).
+  const PorousZone<2>& zone = fluid.settings().porous_zones.at(0);
+  const double eps = zone.porosity, d50 = zone.d50, nu = fluid.settings().viscosity;
+  const double cr = 1.0 + 0.34 * (1.0 - eps) / eps;  // Eq. 7
+  const double a = fluid.settings().resistance.alpha_c * nu * (1 - eps) * (1 - eps) /
+                   (eps * eps * eps * d50 * d50);  // Eq. 9
+  const double b =
+      fluid.settings().resistance.beta_c * (1 - eps) / (eps * eps * eps * d50);  // Eq. 10
+  double h = h0, u = 0.0;
+  for (double t = 0.0; t < 0.3 - 1e-12; t += 1e-5) {
+    const double du =
+        (-g * (h + length) - eps * length * (a * u + b * u * std::abs(u))) / (h + cr * length);
+    u += 1e-5 * du;
+    h += 1e-5 * u;
+  }
+  const double model_fall = h0 - h;
+  double mass = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mass += p.mass[i];
+  std::printf(
+      "porous seepage: the surface fell %.4f m in 0.3 s, the model's ODE %.4f m (%.0f %% of it); "
+      "Darcy velocity at the end: model %.3f m/s\n",
+      fall, model_fall, 100.0 * fall / model_fall, -u);
+  EXPECT_EQ(p.fluid_count, n);
+  EXPECT_EQ(mass, mass0);
+  EXPECT_GT(fall, 0.01) << "no water passed the layer";
 }
