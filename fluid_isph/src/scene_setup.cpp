@@ -318,8 +318,13 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     throw IsphError(scene.location(fluid, "fluid.regions") + "no fluid particle: add a region");
   }
   p.fluid_count = p.size();
-  for (const auto& b : boundary)
-    p.add(next_id++, b.x, Vec<D>::Zero(), s.density * zone_eps(b.x) * cell, b.wall, b.dummy);
+  // A boundary particle stands for the fluid beside it: the zone porosity of the nearest point
+  // inside the tank (else a wall under a porous zone is a full cell of water beside thinned
+  // fluid, and the density relaxation reads that as a deficit at every wall row).
+  for (const auto& b : boundary) {
+    const Vec<D> beside = b.x.cwiseMax(lo).cwiseMin(hi);
+    p.add(next_id++, b.x, Vec<D>::Zero(), s.density * zone_eps(beside) * cell, b.wall, b.dummy);
+  }
   s.max_speed = fluid["max_speed"].as<double>();
   if (s.max_speed == 0.0) {
     double speed = std::sqrt(2.0 * s.gravity.norm() * (hi - lo).maxCoeff());
