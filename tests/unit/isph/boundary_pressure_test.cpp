@@ -89,3 +89,42 @@ TEST(BoundaryPressure, HalfLayerWithTheSymmetricGradientIsAWarning) {
 
 }  // namespace
 }  // namespace cosim::isph
+
+// A porous zone that reaches the walls: a wall particle stands for the fluid beside it, so it
+// carries that zone's porosity and eps of a cell's mass. Then still water in the zone starts
+// as clear water does: after one projection the pressure equals the clear tank's (with the
+// walls at eps = 1 the relaxation read every wall row as a density deficit, and eps = 0.99 gave
+// -3.9 kPa where rho g h is 4.9 kPa).
+TEST(BoundaryPressure, APorousZoneAtTheWallsStartsAsClearWater) {
+  auto tank = [](const std::string& zone) {
+    return R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.001, dt: 1.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.1, 0.7]}
+fluid:
+  executable: isph
+  particle_spacing: 0.005
+  regions:
+    - {min: [0, 0], max: [0.1, 0.6]}
+)" + zone;
+  };
+  auto clear = cosim::isph::solver_from(tank(""), "clear.yaml");
+  clear.step(1e-3);
+  for (const char* eps : {"0.99", "0.49"}) {
+    auto porous = cosim::isph::solver_from(
+        tank(std::string("  porous_zones:\n    - {min: [0, 0], max: [0.1, 0.7], porosity: ") + eps +
+             ", d50: 0.0159}\n"),
+        "porous.yaml");
+    porous.step(1e-3);
+    double worst = 0.0, deepest = 0.0;
+    for (std::size_t i = 0; i < clear.particles().fluid_count; ++i) {
+      worst =
+          std::max(worst, std::abs(porous.particles().pressure[i] - clear.particles().pressure[i]));
+      deepest = std::max(deepest, clear.particles().pressure[i]);
+    }
+    ASSERT_GT(deepest, 3000.0);  // the clear tank's projection built its column
+    EXPECT_LT(worst, 0.02 * deepest)
+        << "eps = " << eps << ": largest difference " << worst << " Pa";
+  }
+}
