@@ -13,10 +13,6 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.01
-  # Particle shifting: with the walls under the dam part of it (session 9) the water entering
-  # the dam's upstream face disorders the lattice there and the run blows up at t = 0.10 s
-  # without it (0.5 and 1.0 blow up later, 0.88 and 0.57 s).
-  shifting: 0.2
   regions:
     - {min: [0, 0], max: [0.29, 0.35]}
     - {min: [0.29, 0], max: [0.89, 0.025]}

@@ -5,8 +5,7 @@
 # water above and the layer, p = 0 at the surface and at the layer's lower face):
 #   rho (H + C_r L) du/dt = -rho g (H + L) - eps rho L (a u + b u |u|),  dH/dt = u,
 # u the Darcy velocity, a and b of Eqs. 9-10, H the water above the layer, L = 0.1 m.
-# validation.fluid.PorousSeepage: the surface's fall over 0.3 s against that ODE
-# (docs/validation.md reports the ratio; the target is 10 %).
+# validation.fluid.PorousSeepage: the surface's fall over 0.3 s within 10 % of that ODE.
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.3, dt: 1.0e-3}

@@ -143,10 +143,18 @@ double IsphSolver<D>::zone_porosity(const Vec<D>& x) const {
 
 template <int D>
 double IsphSolver<D>::zone_d50(const Vec<D>& x) const {
+  // The grain size of the nearest zone: a particle just outside a zone's face still has eps < 1
+  // (the porosity is kernel-smoothed), and Eqs. 9-10 need that medium's D50 there (with none,
+  // D50 -> 0 made its resistance infinite and froze the water at every face).
+  double d50 = 0.0, nearest = std::numeric_limits<double>::infinity();
   for (const auto& z : s_.porous_zones) {
-    if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.d50;
+    const double distance = (x - x.cwiseMax(z.lo).cwiseMin(z.hi)).norm();
+    if (distance < nearest) {
+      nearest = distance;
+      d50 = z.d50;
+    }
   }
-  return 0.0;
+  return d50;
 }
 
 template <int D>

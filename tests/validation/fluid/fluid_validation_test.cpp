@@ -281,11 +281,11 @@ TEST(GateForce, MomentumBalancedWithTheEddyViscosity) {
 
 // Seepage through a porous layer (configs/validation/isph_porous_seepage.yaml): the water above
 // the layer drains through it. The model's answer (Eq. 6 integrated over the water column, p =
-// 0 at the surface and below the layer) is an ODE for the height H above the layer; the test
-// prints the surface's fall against it and asserts what holds: no particle lost, mass exact,
-// and water passing. Not met (docs/validation.md): the layer passes about a third of the
-// model's rate (its lower face holds the water back).
-TEST(PorousSeepage, DrainsThroughTheLayer) {
+// 0 at the surface and below the layer) is an ODE for the height H above the layer: the
+// surface's fall over 0.3 s within 10 % of it, no particle lost, mass exact. (Until session 9
+// the layer passed a third of the model's rate: the water just outside a zone, where the
+// smoothed porosity is still below 1, had D50 = 0 and so an infinite resistance.)
+TEST(PorousSeepage, DrainsAtTheModelsRate) {
   const auto scene = cosim::validation::load_config("isph_porous_seepage.yaml", schema());
   auto fluid = build_solver<2>(scene);
   const auto& p = fluid.particles();
@@ -331,5 +331,5 @@ TEST(PorousSeepage, DrainsThroughTheLayer) {
       fall, model_fall, 100.0 * fall / model_fall, -u);
   EXPECT_EQ(p.fluid_count, n);
   EXPECT_EQ(mass, mass0);
-  EXPECT_GT(fall, 0.01) << "no water passed the layer";
+  EXPECT_NEAR(fall, model_fall, 0.1 * model_fall);
 }
