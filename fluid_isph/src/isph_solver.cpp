@@ -135,10 +135,7 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
 
 template <int D>
 double IsphSolver<D>::zone_porosity(const Vec<D>& x) const {
-  for (const auto& z : s_.porous_zones) {
-    if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.porosity;
-  }
-  return 1.0;
+  return porosity_at<D>(s_.porous_zones, x);
 }
 
 template <int D>
@@ -490,15 +487,15 @@ void IsphSolver<D>::predict(double dt) {
     terms_.time("viscosity", [&] {
       viscous_rate_.resize(nf);
       const double nu = s_.viscous ? s_.viscosity : 0.0;
-      const auto nu_e = [&](std::size_t i) {  // Eq. 8
-        return (nu + eddy_viscosity_[i]) / p_.porosity[i];
-      };
+      std::vector<double> nu_e(nf);  // Eq. 8, once per particle rather than once per pair
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < nf; ++i) nu_e[i] = (nu + eddy_viscosity_[i]) / p_.porosity[i];
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < nf; ++i) {
         const double eps = p_.porosity[i];
         const double cr = coefficient_cr(i);
         const double rho_i = kernel_density_[i];
-        const double nu_i = nu_e(i);
+        const double nu_i = nu_e[i];
         Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar, times nu_E
         Vec<D> lap_walls = Vec<D>::Zero(), lap_moving_walls = Vec<D>::Zero();
         for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
@@ -509,7 +506,7 @@ void IsphSolver<D>::predict(double dt) {
           // A pair of fluid particles uses the mean of their nu_E, so that with an eddy
           // viscosity that differs between them the pair still exchanges equal and opposite
           // momentum; at a wall the fluid particle's own.
-          const double nu_pair = wall ? nu_i : 0.5 * (nu_i + nu_e(j));
+          const double nu_pair = wall ? nu_i : 0.5 * (nu_i + nu_e[j]);
           const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
                                      nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
           const Vec<D> term = coefficient * nu_pair * (p_.velocity[i] - vj);

@@ -185,12 +185,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     interaction.beta_c = s.resistance.beta_c;
     s.interaction = interaction;
   }
-  auto zone_eps = [&](const Vec<D>& x) {
-    for (const auto& z : s.porous_zones) {
-      if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.porosity;
-    }
-    return 1.0;
-  };
+  auto zone_eps = [&](const Vec<D>& x) { return porosity_at<D>(s.porous_zones, x); };
 
   // The solid boxes inside the tank: the gate first (wall 0), then the fixed `boxes`; for the
   // boundary particles each is widened to `layers` particles where it is thinner.

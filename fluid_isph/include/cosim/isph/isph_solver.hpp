@@ -42,6 +42,16 @@ struct PorousZone {
   double d50 = 0.0;       // m, mean grain size D50
 };
 
+// eps of the first zone that holds x (1 outside every zone): the scene's porosity before the
+// kernel smooths it.
+template <int D>
+double porosity_at(const std::vector<PorousZone<D>>& zones, const Vec<D>& x) {
+  for (const auto& z : zones) {
+    if ((x.array() >= z.lo.array()).all() && (x.array() <= z.hi.array()).all()) return z.porosity;
+  }
+  return 1.0;
+}
+
 // Akbari's resistance coefficients (Eqs. 9-10).
 struct PorousResistance {
   double alpha_c = 200.0;
