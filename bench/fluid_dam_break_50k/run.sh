@@ -6,7 +6,8 @@
 # iterations, the front error against Martin & Moyce at T = 1.22 / 2.00 / 2.55 (those the run
 # reaches; the experiment's clock less its release offset, and raw) and the largest mean density error; appends a row to
 # bench/results/fluid_dam_break_50k.csv. TOL (PPE tolerance, default 1e-4: the front does not
-# move between 1e-8 and 1e-4, docs/performance.md), THREADS (default 2), DX, END.
+# move between 1e-8 and 1e-4, docs/performance.md), CFL (fluid.cfl, default 0.25, the
+# solver's), THREADS (default 2), DX, END.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="$root/bench/results/fluid_dam_break_50k"
@@ -15,7 +16,8 @@ tol=${TOL:-1e-4}
 threads=${THREADS:-2}
 dx=${DX:-0.000625}
 end=${END:-0.19}
-name="dx${dx}_tol${tol}_t${threads}"
+cfl=${CFL:-0.25}
+name="dx${dx}_tol${tol}_cfl${cfl}_t${threads}"
 cat > "$out/$name.yaml" <<YAML
 dimension: 2
 gravity: [0, -9.81]
@@ -25,6 +27,7 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: $dx
+  cfl: $cfl
   ppe: {solver: cg_amg, tolerance: $tol}
   regions: [{min: [0, 0], max: [0.1, 0.2]}]
 output: {progress: off, frame_interval: 0.01}
@@ -32,10 +35,10 @@ checkpoint: {interval: 10}
 YAML
 OMP_NUM_THREADS=$threads "$root/build/bin/cosim" "$out/$name.yaml" --output "$out/$name" \
   --overwrite >"$out/$name.log" 2>&1
-/usr/bin/python3 - "$out/$name" "$dx" "$tol" "$threads" "$root" <<'PY'
+/usr/bin/python3 - "$out/$name" "$dx" "$tol" "$threads" "$root" "$cfl" <<'PY'
 import csv, os, sys
 import numpy as np
-run, dx, tol, threads, root = sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5]
+run, dx, tol, threads, root, cfl = sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5], sys.argv[6]
 sys.path.insert(0, os.path.join(root, "scripts"))
 import run_frames
 m = np.genfromtxt(os.path.join(run, "metrics.csv"), delimiter=",", names=True)
@@ -55,7 +58,7 @@ errors = {T: 100 * (np.interp(T - offset, fronts[:, 0], fronts[:, 1]) - Z) / Z
 raw = {T: 100 * (np.interp(T, fronts[:, 0], fronts[:, 1]) - Z) / Z
        for T, Z in ref.items() if T <= fronts[-1, 0]}
 row = {
-    "dx_m": dx, "ppe_tolerance": tol, "threads": threads, "ppe_unknowns": n,
+    "dx_m": dx, "ppe_tolerance": tol, "cfl": cfl, "threads": threads, "ppe_unknowns": n,
     "simulated_s": round(simulated, 4), "steps": len(m), "wall_s": round(wall, 1),
     "steps_per_simulated_s": round(len(m) / simulated),
     "wall_s_per_simulated_s": round(wall / simulated),
@@ -68,15 +71,15 @@ for T in ref:
     row["front_error_T%.2f_pct" % T] = round(errors[T], 1) if T in errors else ""
 for T in ref:
     row["raw_front_error_T%.2f_pct" % T] = round(raw[T], 1) if T in raw else ""
-print("dam break, %d PPE unknowns, tolerance %s, %s threads: %.0f steps and %.0f wall s per "
+print("dam break, %d PPE unknowns, tolerance %s, CFL %s, %s threads: %.0f steps and %.0f wall s per "
       "simulated s, %.3g particle-steps/s, PPE solve %.0f %% (%.1f CG iterations)" %
-      (n, tol, threads, row["steps_per_simulated_s"], row["wall_s_per_simulated_s"],
+      (n, tol, cfl, threads, row["steps_per_simulated_s"], row["wall_s_per_simulated_s"],
        row["particle_steps_per_s"], 100 * row["ppe_solve_share"], row["cg_iterations_mean"]))
 print("front against Martin & Moyce (its clock less the release offset %g): " % offset +
       ", ".join("T = %.2f %+.1f %% (raw %+.1f %%)" % (T, e, raw[T]) for T, e in errors.items()) +
       "; largest mean density error %.2f %%" % (100 * row["density_error_max_mean"]))
 print("a WCSPH code at this resolution: about 50,000 steps per simulated second (issue 7); "
-      "its wall time is measured outside the project")
+      "bench/fluid_dam_break_50k/wcsph_pysph.py times one (PySPH) on this machine")
 path = os.path.join(os.path.dirname(run), "..", "fluid_dam_break_50k.csv")
 old_rows = []
 if os.path.exists(path):  # rows of earlier runs keep their values; new columns stay empty there
