@@ -91,9 +91,13 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
   if (s_.viscous) terms.push_back("viscosity (Eq. 15)");
   if (s_.smagorinsky) terms.push_back("sub-particle-scale turbulence (Smagorinsky)");
   if (!s_.porous_zones.empty()) {
-    terms.push_back(s_.resistance.volume_averaged
+    using Form = PorousResistance::Form;
+    terms.push_back(s_.resistance.form == Form::volume_averaged
                         ? "porosity and Akbari resistance (Eqs. 6-10; the resistance in the "
                           "volume-averaged form, over eps)"
+                    : s_.resistance.form == Form::varans
+                        ? "porosity and Akbari resistance (Eqs. 6-10 in the VARANS form: "
+                          "pressure, gravity and drag reaction times eps)"
                         : "porosity and Akbari resistance (Eqs. 6-10)");
     bool all_clear = true;
     for (const auto& z : s_.porous_zones) all_clear = all_clear && z.porosity >= 1.0;
@@ -543,12 +547,13 @@ void IsphSolver<D>::predict(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     const double cr = coefficient_cr(i);
-    Vec<D> rate = s_.gravity / cr;  // (eps / C_r) g / eps
+    const double weight = driving_weight(i);
+    Vec<D> rate = weight * s_.gravity / cr;  // (eps / C_r) g / eps
     // Eq. 11 through the solids: the reaction of their drag per unit fluid mass, divided by eps
     // like the pressure and gravity terms of Eq. 6 (docs/coupling.md): then a steady flow
     // through a bed has the pressure gradient of the two-fluid balance eps grad p = beta v_r,
     // i.e. Ergun's with the ergun law; taken as printed, Eq. 6 would give eps times that.
-    if (reaction) rate += reaction_[i] / (cr * p_.mass[i]);
+    if (reaction) rate += weight * reaction_[i] / (cr * p_.mass[i]);
     if (viscous) rate += viscous_rate_[i];
     predicted_[i] = p_.velocity[i] + dt * rate;
   }
@@ -565,7 +570,7 @@ void IsphSolver<D>::predict(double dt) {
         const double a = s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus /
                          (eps * eps * eps * d50 * d50);
         const double b = s_.resistance.beta_c * one_minus / (eps * eps * eps * d50);
-        const double weight = s_.resistance.volume_averaged ? 1.0 / cr : eps / cr;
+        const double weight = s_.resistance.resistance_over_eps() ? 1.0 / cr : eps / cr;
         predicted_[i] /= 1.0 + dt * weight * (a + b * p_.velocity[i].norm());
       }
     });
@@ -588,6 +593,13 @@ void IsphSolver<D>::solve_pressure(double dt) {
   const std::size_t n = p_.size();
   const bool wall_neumann = s_.extrapolated_wall_pressure;
   const double surface_pressure = surface_dirichlet_pressure();
+  // The corrector moves particle i by dt k_i grad p / rho0, k = (driving weight) / C_r. Where k
+  // varies as much as the VARANS form's eps / C_r does across a zone's face (1 to 0.36 at eps
+  // 0.49), the PPE is div(k grad p) with each pair's mean k and the rows multiplied by k_i
+  // (symmetric still); without it the face's hydrostatic pressure is no solution of the PPE and
+  // the seepage case blows up at t = 0.095 s.
+  const bool pair_mobility = porous() && s_.resistance.form == PorousResistance::Form::varans;
+  const auto mobility = [&](std::size_t j) { return driving_weight(j) / coefficient_cr(j); };
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);
   long count = 0;
@@ -622,6 +634,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     const double eps = p_.porosity[i];
     const double target = eps * rho0;  // rho0_bar of particle i
     const double rho_i = kernel_density_[i];
+    const double mobility_i = pair_mobility ? mobility(i) : 1.0;
     double divergence = 0.0;  // Eq. 13
     double diagonal = 0.0;
     double known = 0.0;  // the row's terms in pressures that are not unknowns
@@ -634,10 +647,10 @@ void IsphSolver<D>::solve_pressure(double dt) {
       // wall and feels gravity like the fluid does, so still water has no divergence at a wall
       // and the wall's pressure comes from the Neumann condition below.
       const bool neumann_neighbour = wall_neumann && !p_.is_fluid(j);
-      const Vec<D> vj =
-          neumann_neighbour
-              ? Vec<D>(wall_velocity(p_.moving_wall[j]) + dt * s_.gravity / coefficient_cr(j))
-              : Vec<D>(predicted_[j]);
+      const Vec<D> vj = neumann_neighbour
+                            ? Vec<D>(wall_velocity(p_.moving_wall[j]) +
+                                     dt * driving_weight(j) * s_.gravity / coefficient_cr(j))
+                            : Vec<D>(predicted_[j]);
       double c;
       if (volume_form) {
         // Where the porosity, and with it the particle volume V = m / rho_bar, varies (a bed
@@ -655,6 +668,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
         c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
             nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
       }
+      if (pair_mobility) c *= 0.5 * (mobility_i + mobility(j));
       if (neumann_neighbour) {
         // dp/dn = rho0 g.n: p_j - p_i = rho0 g.(x_j - x_i), a known difference.
         known -= c * rho0 * s_.gravity.dot(nbr_r_[k]);
@@ -686,9 +700,10 @@ void IsphSolver<D>::solve_pressure(double dt) {
     sort_row(ppe_columns_.data() + slot0, ppe_values_.data() + slot0, slot - slot0);
     row_size[static_cast<std::size_t>(row) + 1] = static_cast<int>(slot - slot0);
     const double cr = coefficient_cr(i);
-    // Eq. 20
+    // Eq. 20 (over the weight of the pressure term in the corrector)
     const double source =
-        cr / eps * (target / dt * divergence + alpha * eps * (target - p_.density[i]) / (dt * dt));
+        mobility_i * cr / (eps * driving_weight(i)) *
+        (target / dt * divergence + alpha * eps * (target - p_.density[i]) / (dt * dt));
     rhs(row) = (volume_form ? -volume_i * source : -source) - known;
     x(row) = p_.pressure[i];  // warm start
   }
@@ -784,6 +799,11 @@ double IsphSolver<D>::coefficient_cr(std::size_t i) const {
 }
 
 template <int D>
+double IsphSolver<D>::driving_weight(std::size_t i) const {
+  return porous() ? s_.resistance.driving_weight(p_.porosity[i]) : 1.0;
+}
+
+template <int D>
 void IsphSolver<D>::release_enclosed_groups() {
   // A group of interior particles that touches no p = 0 particle (a drop, a pocket cut off by
   // the solids) makes the PPE singular: nothing sets its pressure level. Such a group is free
@@ -848,7 +868,8 @@ void IsphSolver<D>::correct(double dt) {
     // eps / C_r / eps: the eps and C_r of Eq. 6 break that symmetry anyway, and there the kernel
     // density of particles among other masses (a zone's face) is far from eps rho0, which the
     // PPE assumed (the porous dam break blows up at t = 0.68 s with 1 / rho_i there).
-    const double symmetric_factor = eps < 1.0 ? (eps / cr) * rho_i / (eps * rho0) : 1.0 / cr;
+    const double symmetric_factor =
+        driving_weight(i) * (eps < 1.0 ? (eps / cr) * rho_i / (eps * rho0) : 1.0 / cr);
     double factor;  // what multiplies grad in the update of v_bar
     if (s_.corrected_gradient) {
       // First-order consistent gradient: differences of p, renormalized by the kernel's moment
@@ -865,8 +886,8 @@ void IsphSolver<D>::correct(double dt) {
       }
       const double det = moment.determinant();
       if (std::abs(det) > 1e-3)
-        grad = moment.transpose().inverse() * grad;  // else: too few neighbours
-      factor = (eps / cr) / (eps * rho0);            // Eq. 6 with rho_bar = eps rho0
+        grad = moment.transpose().inverse() * grad;            // else: too few neighbours
+      factor = driving_weight(i) * (eps / cr) / (eps * rho0);  // Eq. 6, rho_bar = eps rho0
     } else {
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);

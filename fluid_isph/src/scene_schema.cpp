@@ -171,14 +171,17 @@ scene::Key fluid_section_schema() {
                                       "linear resistance constant (Eq. 9)"),
                                   Key::number("beta_c").above(0).fallback("1.1").meaning(
                                       "nonlinear resistance constant (Eq. 10)"),
-                                  Key::choice("form", {"eq6", "volume_averaged"})
+                                  Key::choice("form", {"eq6", "volume_averaged", "varans"})
                                       .fallback("eq6")
                                       .meaning("eq6: the resistance as Eq. 6 prints it (eps "
                                                "times the volume-averaged one at the same "
                                                "constants); volume_averaged: Eq. 6's resistance "
                                                "over eps, the steady balance of the VARANS "
                                                "equations (Liu et al. 1999) in which 200 and "
-                                               "1.1 were calibrated"),
+                                               "1.1 were calibrated; varans: those equations "
+                                               "in full, Eq. 6 with its pressure, gravity and "
+                                               "drag-reaction terms times eps (the same steady "
+                                               "balance, with the VARANS inertia)"),
                               })
                      .meaning("Akbari's porous resistance constants."));
   keys.push_back(

@@ -141,9 +141,13 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   s.solver_tolerance = fluid["ppe"]["tolerance"].as<double>();
   s.solver_max_iterations = fluid["ppe"]["max_iterations"].as<int>();
   s.solver_reuses_hierarchy = fluid["ppe"]["reuse_hierarchy"].as<bool>();
-  s.resistance = {fluid["resistance"]["alpha_c"].as<double>(),
-                  fluid["resistance"]["beta_c"].as<double>(),
-                  fluid["resistance"]["form"].as<std::string>() == "volume_averaged"};
+  s.resistance.alpha_c = fluid["resistance"]["alpha_c"].as<double>();
+  s.resistance.beta_c = fluid["resistance"]["beta_c"].as<double>();
+  const auto form = fluid["resistance"]["form"].as<std::string>();
+  using Form = PorousResistance::Form;
+  s.resistance.form = form == "varans"            ? Form::varans
+                      : form == "volume_averaged" ? Form::volume_averaged
+                                                  : Form::eq6;
   for (const auto& z : fluid["porous_zones"]) {
     s.porous_zones.push_back({scene::as_vec<D>(z["min"]), scene::as_vec<D>(z["max"]),
                               z["porosity"].as<double>(), z["d50"].as<double>()});

@@ -330,12 +330,16 @@ void check_seepage_against_the_model(const cosim::scene::Scene& scene) {
                    (eps * eps * eps * d50 * d50);  // Eq. 9
   const double b =
       fluid.settings().resistance.beta_c * (1 - eps) / (eps * eps * eps * d50);  // Eq. 10
-  // Eq. 6 as printed resists with eps rho (a u + b u |u|); the volume-averaged form with rho (..).
-  const double weight = fluid.settings().resistance.volume_averaged ? 1.0 : eps;
+  // Eq. 6 as printed resists with eps rho (a u + b u |u|), the volume-averaged forms with
+  // rho (...); the VARANS equation has the layer's inertia C_r / eps where Eq. 6 has C_r.
+  using Form = PorousResistance::Form;
+  const Form form = fluid.settings().resistance.form;
+  const double weight = form == Form::eq6 ? eps : 1.0;
+  const double inertia = form == Form::varans ? cr / eps : cr;
   double h = h0, u = 0.0;
   for (double t = 0.0; t < 0.3 - 1e-12; t += 1e-5) {
-    const double du =
-        (-g * (h + length) - weight * length * (a * u + b * u * std::abs(u))) / (h + cr * length);
+    const double du = (-g * (h + length) - weight * length * (a * u + b * u * std::abs(u))) /
+                      (h + inertia * length);
     u += 1e-5 * du;
     h += 1e-5 * u;
   }
@@ -345,8 +349,10 @@ void check_seepage_against_the_model(const cosim::scene::Scene& scene) {
   std::printf(
       "porous seepage (%s): the surface fell %.4f m in 0.3 s, the model's ODE %.4f m (%.0f %% of "
       "it); Darcy velocity at the end: model %.3f m/s\n",
-      fluid.settings().resistance.volume_averaged ? "volume-averaged resistance" : "Eq. 6", fall,
-      model_fall, 100.0 * fall / model_fall, -u);
+      form == Form::varans            ? "VARANS"
+      : form == Form::volume_averaged ? "volume-averaged resistance"
+                                      : "Eq. 6",
+      fall, model_fall, 100.0 * fall / model_fall, -u);
   EXPECT_EQ(p.fluid_count, n);
   EXPECT_EQ(mass, mass0);
   EXPECT_NEAR(fall, model_fall, 0.1 * model_fall);
@@ -366,4 +372,12 @@ TEST(PorousSeepage, DrainsAtTheVolumeAveragedModelsRate) {
       "isph_porous_seepage.yaml", schema(),
       {{"particle_spacing: 0.005",
         "particle_spacing: 0.005\n  resistance: {form: volume_averaged}"}}));
+}
+
+// `resistance: {form: varans}`: the same resistance as volume_averaged, with the layer's
+// inertia C_r / eps of the volume-averaged momentum equation (Eq. 6 has C_r).
+TEST(PorousSeepage, DrainsAtTheVaransModelsRate) {
+  check_seepage_against_the_model(cosim::validation::load_config(
+      "isph_porous_seepage.yaml", schema(),
+      {{"particle_spacing: 0.005", "particle_spacing: 0.005\n  resistance: {form: varans}"}}));
 }

@@ -66,11 +66,23 @@ double boundary_porosity_at(const std::vector<PorousZone<D>>& zones, const Vec<D
 struct PorousResistance {
   double alpha_c = 200.0;
   double beta_c = 1.1;
-  // false: Eq. 6 as printed, whose steady balance is grad p - rho g = -eps rho (a + b|v|) v.
-  // true: the volume-averaged (VARANS) balance of Liu et al. (1999), in which alpha_c = 200 and
-  // beta_c = 1.1 were calibrated, grad p - rho g = -rho (a + b|v|) v: the resistance of Eq. 6
-  // divided by eps (docs/fluid.md).
-  bool volume_averaged = false;
+  enum class Form {
+    // Eq. 6 as printed, whose steady balance is grad p - rho g = -eps rho (a + b|v|) v.
+    eq6,
+    // The steady balance of the volume-averaged (VARANS) equations of Liu et al. (1999), in
+    // which alpha_c = 200 and beta_c = 1.1 were calibrated, grad p - rho g = -rho (a + b|v|) v:
+    // Eq. 6's resistance divided by eps; its inertia stays Eq. 6's (docs/fluid.md).
+    volume_averaged,
+    // The VARANS momentum equation itself, (C_r / eps) dv/dt = -grad p / rho + g + ... - (a +
+    // b|v|) v: Eq. 6 with its pressure, gravity and drag-reaction terms times eps. The same
+    // steady balance as volume_averaged, with eps times the inertia against those forces.
+    varans,
+  };
+  Form form = Form::eq6;
+  // Eq. 6's resistance over eps (volume_averaged); varans keeps Eq. 6's.
+  bool resistance_over_eps() const { return form == Form::volume_averaged; }
+  // What multiplies Eq. 6's pressure, gravity and drag-reaction terms at porosity eps.
+  double driving_weight(double eps) const { return form == Form::varans ? eps : 1.0; }
 };
 
 // A solid box inside the tank, fixed (a hopper's plate, a pedestal) or moving at a constant
@@ -227,6 +239,7 @@ class IsphSolver {
   bool in_pressure_system(std::size_t i) const;
   double surface_dirichlet_pressure() const;   // Pa
   double coefficient_cr(std::size_t i) const;  // C_r(eps_i), 1 outside porous media
+  double driving_weight(std::size_t i) const;  // of the pressure, gravity and reaction terms
   void correct(double dt);
   void keep_out_of_walls(double dt);  // dt: the step just taken
   void check_state() const;
