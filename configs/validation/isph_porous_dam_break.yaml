@@ -10,7 +10,10 @@
 # (docs/fluid.md; with it the profiles are 0.032-0.047 m off).
 dimension: 2
 gravity: [0, -9.81]
-time: {end: 1.95, dt: 2.0e-3}
+# dt = 1 ms (session 11; 2 ms until then): profiles 0.016 / 0.014 / 0.022 / 0.021 / 0.025 m and
+# volume within 0.67 %, against 0.016 / 0.015 / 0.024 / 0.024 / 0.028 m and 1.21 % at 2 ms; at
+# 0.5 ms the surface sprays and the late profiles drift (docs/validation.md).
+time: {end: 1.95, dt: 1.0e-3}
 geometry:
   tank: {min: [0, 0], max: [0.89, 0.58]}
 fluid:

@@ -154,8 +154,9 @@ TEST(Hydrostatic, StaysInPlace) {
 // (the level behind it rises above the initial 25 mm layer while the reservoir stays above
 // it), no particle is lost, and the RMS distance of the free surface from each of the five
 // measured profiles is printed and kept below 0.03 m. The target is 0.02 m: measured
-// 0.015-0.028 m with the volume-averaged resistance the scene names, 0.032-0.047 m with Eq. 6
-// as printed (docs/validation.md); 0.03 m fails if the resistance loses its form again.
+// 0.014-0.025 m with the volume-averaged resistance and the 1 ms step the scene names,
+// 0.032-0.047 m with Eq. 6 as printed (docs/validation.md); 0.03 m fails if the resistance
+// loses its form again.
 TEST(PorousDamBreak, WaterSeepsThroughTheDam) {
   const auto scene = cosim::validation::load_config("isph_porous_dam_break.yaml", schema());
   auto fluid = build_solver<2>(scene);
@@ -185,8 +186,9 @@ TEST(PorousDamBreak, WaterSeepsThroughTheDam) {
     return top;
   };
   double worst_density = 0.0;
+  const double dt = scene.root()["time"]["dt"].as<double>();
   for (double t : {0.35, 0.75, 1.15, 1.55, 1.95}) {
-    worst_density = std::max(worst_density, run_to(fluid, t, 2e-3));
+    worst_density = std::max(worst_density, run_to(fluid, t, dt));
     double sum = 0.0;
     int count = 0;
     for (const auto& row : measured) {
