@@ -548,9 +548,10 @@ void IsphSolver<D>::predict(double dt) {
   for (std::size_t i = 0; i < nf; ++i) {
     const double cr = coefficient_cr(i);
     const double weight = driving_weight(i);
-    Vec<D> rate = weight * s_.gravity / cr;  // (eps / C_r) g / eps
+    Vec<D> rate = weight * s_.gravity / cr;  // (eps / C_r) w g / eps, w = eps for VARANS
     // Eq. 11 through the solids: the reaction of their drag per unit fluid mass, divided by eps
-    // like the pressure and gravity terms of Eq. 6 (docs/coupling.md): then a steady flow
+    // like the pressure and gravity terms of Eq. 6, and like them times w (docs/coupling.md;
+    // one factor on all three keeps their balance with each other): then a steady flow
     // through a bed has the pressure gradient of the two-fluid balance eps grad p = beta v_r,
     // i.e. Ergun's with the ergun law; taken as printed, Eq. 6 would give eps times that.
     if (reaction) rate += weight * reaction_[i] / (cr * p_.mass[i]);
