@@ -38,7 +38,8 @@ OMP_NUM_THREADS=$threads "$root/build/bin/cosim" "$out/$name.yaml" --output "$ou
 /usr/bin/python3 - "$out/$name" "$dx" "$tol" "$threads" "$root" "$cfl" <<'PY'
 import csv, os, sys
 import numpy as np
-run, dx, tol, threads, root, cfl = sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5], sys.argv[6]
+run, dx, tol, threads, root, cfl = (sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4],
+                                    sys.argv[5], sys.argv[6])
 sys.path.insert(0, os.path.join(root, "scripts"))
 import run_frames
 m = np.genfromtxt(os.path.join(run, "metrics.csv"), delimiter=",", names=True)
@@ -71,8 +72,8 @@ for T in ref:
     row["front_error_T%.2f_pct" % T] = round(errors[T], 1) if T in errors else ""
 for T in ref:
     row["raw_front_error_T%.2f_pct" % T] = round(raw[T], 1) if T in raw else ""
-print("dam break, %d PPE unknowns, tolerance %s, CFL %s, %s threads: %.0f steps and %.0f wall s per "
-      "simulated s, %.3g particle-steps/s, PPE solve %.0f %% (%.1f CG iterations)" %
+print("dam break, %d PPE unknowns, tolerance %s, CFL %s, %s threads: %.0f steps and %.0f wall s "
+      "per simulated s, %.3g particle-steps/s, PPE solve %.0f %% (%.1f CG iterations)" %
       (n, tol, cfl, threads, row["steps_per_simulated_s"], row["wall_s_per_simulated_s"],
        row["particle_steps_per_s"], 100 * row["ppe_solve_share"], row["cg_iterations_mean"]))
 print("front against Martin & Moyce (its clock less the release offset %g): " % offset +
