@@ -17,10 +17,11 @@ Cases and their references:
   restitution      |e_measured / e - 1| (bead on a wall, e = 0.5)       the scene's e
   packed_bed       |grad p_interior / Ergun - 1| (kinematic bed, 2D)    Ergun (1952)
   glass_bead       RMS gap of water and bead fronts to the finest run   self-convergence
+  porous_dam_break worst RMS free-surface error of the five profiles (m) Liu et al. (1999)
 Knobs: particle spacing, dt and CFL number, PPE solver and tolerance, kernel and h/dx, drag
 law, coupling scheme and width, DEM steps per contact and integrator, the start's relaxation.
 
-  bench/accuracy_cost/run.py --quick        about 5.5 minutes on 2 cores (full: about 16)
+  bench/accuracy_cost/run.py --quick        about 6 minutes on 2 cores (full: about 19)
   bench/accuracy_cost/run.py                the full sweep (docs/accuracy-cost.md: run time)
   bench/accuracy_cost/run.py --cases dam_break,settling
 """
@@ -160,6 +161,33 @@ def dam_break_error(run, scene):
     return float(np.mean(np.abs(z / z_ref - 1.0)))
 
 
+def porous_dam_break_error(run, scene):
+    """The worst of the five profiles' RMS distance (m) from the measured free surface, the
+    surface at x taken as validation.fluid.PorousDamBreak takes it: the highest particle within
+    0.75 dx of x that has another within 1.5 dx, plus dx / 2."""
+    dx = scene["fluid"]["particle_spacing"]
+    data = os.path.join(ROOT, "tests", "validation", "data", "liu_1999_porous_dam_break.csv")
+    measured = np.loadtxt(data, delimiter=",", comments=("#", "t"))
+    frames = run_frames.frames(run, "fluid")
+    worst = 0.0
+    for t in np.unique(measured[:, 0]):
+        _, path = min(frames, key=lambda f: abs(f[0] - t))
+        x, _, keep = run_frames.read_frame(path)
+        x = x[keep][:, :2]
+        # In blocks of rows: the whole distance matrix at 5 mm would grow this process to a
+        # gigabyte, which the next cosim forked from it would report as its peak memory.
+        accompanied = np.zeros(len(x), dtype=bool)
+        for lo in range(0, len(x), 256):
+            block = np.linalg.norm(x[lo:lo + 256, None, :] - x[None, :, :], axis=2)
+            accompanied[lo:lo + 256] = (block < 1.5 * dx).sum(axis=1) >= 2  # itself and one more
+        errors = []
+        for xm, ym in measured[measured[:, 0] == t][:, 1:]:
+            near = accompanied & (np.abs(x[:, 0] - xm) <= 0.75 * dx)
+            errors.append((x[near, 1].max() + 0.5 * dx if near.any() else 0.0) - ym)
+        worst = max(worst, float(np.sqrt(np.mean(np.square(errors)))))
+    return worst
+
+
 def schiller_naumann_terminal_speed(d, rho_s, rho_f, nu):
     weight = (rho_s - rho_f) * math.pi / 6 * d**3 * G
     lo, hi = 0.0, 10.0
@@ -242,6 +270,7 @@ def sweeps(quick):
     ri = "configs/validation/dem_wall_impact.yaml"
     gb = "configs/glass_bead_dam_break.yaml"
     pb = "configs/validation/coupled_packed_bed.yaml"
+    pd = "configs/validation/isph_porous_dam_break.yaml"
     pick = (lambda q, f: q) if quick else (lambda q, f: f)
     out = {}
     out["hydrostatic"] = (hs, hydrostatic_error, "RMS pressure error / rho g H (1.5-2 s)", [
@@ -294,6 +323,15 @@ def sweeps(quick):
           for tol in pick([1e-4], [1e-4, 1e-6])],
         *[("smoothing_ratio", r, {**frames, "fluid.smoothing_ratio": r}) for r in pick([], [1.6])],
     ])
+    # Frames only at the five measured times' neighbourhood would do; every 0.05 s is the
+    # scene's own.
+    out["porous_dam_break"] = (pd, porous_dam_break_error, "worst RMS profile error (m)", [
+        *[("particle_spacing", dx, {"fluid.particle_spacing": dx}) for dx in pick([], [0.005])],
+        *[("dt", dt, {"time.dt": dt}) for dt in pick([2e-3], [2e-3, 5e-4])],
+        *[("resistance_form", f, {"fluid.resistance.form": f})
+          for f in pick(["eq6"], ["eq6", "varans"])],
+        *[("adaptive_smoothing", a, {"fluid.adaptive_smoothing": a}) for a in pick([], [False])],
+    ])
     out["glass_bead"] = (gb, None, "RMS front gap to the finest run / column width", [
         # Coarser than 3 mm the 9 mm gate is thinner than its three particle layers. The
         # coupling kernel keeps its width in metres (that of the 3 mm run, 1.3 x 3 mm) as the
@@ -340,7 +378,8 @@ def glass_bead_errors(results):
 TARGETS = {"hydrostatic": [0.02, 0.01, 0.005], "dam_break": [0.15, 0.10, 0.05],
            "settling": [0.10, 0.05, 0.02], "restitution": [0.01, 0.001],
            "packed_bed": [0.10, 0.05, 0.02],
-           "glass_bead": [0.10, 0.05, 0.02]}
+           "glass_bead": [0.10, 0.05, 0.02],
+           "porous_dam_break": [0.03, 0.02]}  # m, the issue's 0.02
 # Knob -> (scene key, the step size it sets), for the observed order error ~ size^p.
 ORDER_KNOBS = {"particle_spacing": ("fluid.particle_spacing", lambda v: float(v)),
                "dt": ("time.dt", lambda v: float(v)),
