@@ -39,6 +39,7 @@ import yaml
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import peak_memory  # noqa: E402
 import run_frames  # noqa: E402
 
 # COSIM_BIN: the folder of the executables (the tests point it at their build).
@@ -92,19 +93,14 @@ def run_scene(base, overrides, folder):
             os.remove(stale)
     with open(scene_path, "w") as f:
         f.write(text)
-    start = time.monotonic()
-    log = open(folder + ".log", "w")
-    proc = subprocess.Popen([COSIM, scene_path, "--output", folder, "--overwrite"], stdout=log,
-                            stderr=subprocess.STDOUT)
-    # wait4's usage covers the child and the partners it waited for: ru_maxrss is the peak of
-    # the largest of them.
-    _, status, usage = os.wait4(proc.pid, 0)
-    wall = time.monotonic() - start
-    log.close()
-    if os.waitstatus_to_exitcode(status) != 0:
+    # The peak of the largest of cosim and its partners, without this process's own size.
+    with open(folder + ".log", "w") as log:
+        status, wall, rss, _ = peak_memory.run([COSIM, scene_path, "--output", folder,
+                                                "--overwrite"], stdout=log,
+                                               stderr=subprocess.STDOUT)
+    if status != 0:
         open(failed_path, "w").close()
         raise RunFailed(folder)
-    rss = usage.ru_maxrss / 1024.0
     with open(cost_path, "w") as f:
         f.write("%r %r\n" % (wall, rss))
     return finish(folder, wall, rss, scene)
@@ -174,9 +170,7 @@ def porous_dam_break_error(run, scene):
         _, path = min(frames, key=lambda f: abs(f[0] - t))
         x, _, keep = run_frames.read_frame(path)
         x = x[keep][:, :2]
-        # In blocks of rows: the whole distance matrix at 5 mm would grow this process to a
-        # gigabyte, and a cosim started from it afterwards reports this process's resident
-        # size as its own peak (measured: 1,234 MiB for a 46 MiB run).
+        # In blocks of rows: the whole distance matrix at 5 mm would take a gigabyte.
         accompanied = np.zeros(len(x), dtype=bool)
         for lo in range(0, len(x), 256):
             block = np.linalg.norm(x[lo:lo + 256, None, :] - x[None, :, :], axis=2)

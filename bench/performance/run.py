@@ -20,26 +20,26 @@ import os
 import re
 import subprocess
 import sys
-import time
 
 import numpy as np
 import yaml
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import peak_memory  # noqa: E402
 BIN = os.path.join(ROOT, "build", "bin")
 OUT = os.path.join(ROOT, "bench", "results", "performance")
 
 
 def run_measured(cmd, threads):
-    """Runs cmd with OMP_NUM_THREADS; returns (wall s, peak RSS MiB of the largest process)."""
+    """Runs cmd with OMP_NUM_THREADS; returns (wall s, peak RSS MiB of the largest process,
+    without this script's own: scripts/peak_memory.py)."""
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    start = time.monotonic()
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    output = proc.stdout.read()
-    _, status, usage = os.wait4(proc.pid, 0)
-    if os.waitstatus_to_exitcode(status) != 0:
+    status, wall, peak, output = peak_memory.run(cmd, env=env, stdout=subprocess.PIPE,
+                                                 stderr=subprocess.STDOUT)
+    if status != 0:
         sys.exit("performance: %s failed:\n%s" % (" ".join(cmd), output[-2000:]))
-    return time.monotonic() - start, usage.ru_maxrss / 1024.0, output
+    return wall, peak, output
 
 
 def metrics_of(run):
