@@ -56,12 +56,9 @@ def main():
         subprocess.run(command, check=True, stdout=log, stderr=subprocess.STDOUT, env=env)
     # PySPH's profile: time per function over the run; the first acceleration (before step 1)
     # is left out, as run.sh leaves out the start.
-    timed = {}
     with open(os.path.join(out, "profile_info.csv")) as f:
-        for r in csv.DictReader(f):
-            if r["level"] == "0":
-                timed[r["function"]] = (int(r["calls"]), float(r["time"]))
-    wall = sum(t for name, (_, t) in timed.items() if name != "Integrator.initial_acceleration")
+        wall = sum(float(r["time"]) for r in csv.DictReader(f)
+                   if r["level"] == "0" and r["function"] != "Integrator.initial_acceleration")
     fluid = boundary = None
     with open(os.path.join(out, "run.log")) as f:
         for line in f:
@@ -91,7 +88,7 @@ def main():
     ours = os.path.join(RESULTS, "fluid_dam_break_50k.csv")
     if os.path.exists(ours):
         with open(ours) as f:
-            rows = [r for r in csv.DictReader(f)]
+            rows = list(csv.DictReader(f))
         if rows:
             last = rows[-1]
             isph = float(last["wall_s_per_simulated_s"])

@@ -600,7 +600,9 @@ void IsphSolver<D>::solve_pressure(double dt) {
   // (symmetric still); without it the face's hydrostatic pressure is no solution of the PPE and
   // the seepage case blows up at t = 0.095 s.
   const bool pair_mobility = porous() && s_.resistance.form == PorousResistance::Form::varans;
-  const auto mobility = [&](std::size_t j) { return driving_weight(j) / coefficient_cr(j); };
+  std::vector<double> mobility(pair_mobility ? n : 0);
+  for (std::size_t j = 0; j < mobility.size(); ++j)
+    mobility[j] = driving_weight(j) / coefficient_cr(j);
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);
   long count = 0;
@@ -635,7 +637,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     const double eps = p_.porosity[i];
     const double target = eps * rho0;  // rho0_bar of particle i
     const double rho_i = kernel_density_[i];
-    const double mobility_i = pair_mobility ? mobility(i) : 1.0;
+    const double mobility_i = pair_mobility ? mobility[i] : 1.0;
     double divergence = 0.0;  // Eq. 13
     double diagonal = 0.0;
     double known = 0.0;  // the row's terms in pressures that are not unknowns
@@ -669,7 +671,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
         c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
             nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
       }
-      if (pair_mobility) c *= 0.5 * (mobility_i + mobility(j));
+      if (pair_mobility) c *= 0.5 * (mobility_i + mobility[j]);
       if (neumann_neighbour) {
         // dp/dn = rho0 g.n: p_j - p_i = rho0 g.(x_j - x_i), a known difference.
         known -= c * rho0 * s_.gravity.dot(nbr_r_[k]);
