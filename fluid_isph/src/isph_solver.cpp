@@ -114,6 +114,10 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
     const auto& in = interaction_->settings();
     terms.push_back(
         "porosity from the solids (Eqs. 21-25, eps >= " + std::to_string(in.porosity_min) + ")");
+    terms.push_back(in.momentum == MomentumExchange::Conservative
+                        ? "momentum exchange: conservative (weight m g, C_r = 1, the reaction "
+                          "of the solids' drag and buoyancy)"
+                        : "momentum exchange: Eq. 6 (weight m g / eps, C_r)");
     if (in.drag) {
       std::string drag = "drag on the solids and its reaction: " + drag_law_name(*in.drag);
       if (in.coupling_width != 1.0) {
@@ -298,6 +302,11 @@ void IsphSolver<D>::update_porosity() {
   for (int pass = 0; pass < s_.porosity_smoothing; ++pass) {
     smooth(value);
     if (!porosity_rate_.empty()) smooth(porosity_rate_);
+  }
+  if (conservative_exchange()) {
+    // The state is the Darcy velocity eps v; the momentum is m v. Where moving solids change
+    // eps at a particle, v is kept, not eps v, which would change its momentum by the ratio.
+    for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.velocity[i] *= value[i] / p_.porosity[i];
   }
   for (std::size_t i = 0; i < p_.fluid_count; ++i) p_.porosity[i] = value[i];
   if (!solids) return;
@@ -547,8 +556,9 @@ void IsphSolver<D>::predict(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     const double cr = coefficient_cr(i);
-    const double weight = driving_weight(i);
-    Vec<D> rate = weight * s_.gravity / cr;  // (eps / C_r) w g / eps, w = eps for VARANS
+    const double weight = body_weight(i);
+    // (eps / C_r) w g / eps; w = eps for VARANS and the conservative form (weight m g)
+    Vec<D> rate = weight * s_.gravity / cr;
     // Eq. 11 through the solids: the reaction of their drag per unit fluid mass, divided by eps
     // like the pressure and gravity terms of Eq. 6, and like them times w (docs/coupling.md;
     // one factor on all three keeps their balance with each other): then a steady flow
@@ -602,7 +612,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
   const bool pair_mobility = porous() && s_.resistance.form == PorousResistance::Form::varans;
   std::vector<double> mobility(pair_mobility ? n : 0);
   for (std::size_t j = 0; j < mobility.size(); ++j)
-    mobility[j] = driving_weight(j) / coefficient_cr(j);
+    mobility[j] = pressure_weight(j) / coefficient_cr(j);
   release_enclosed_groups();
   std::vector<long> unknown(n, -1);
   long count = 0;
@@ -652,7 +662,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
       const bool neumann_neighbour = wall_neumann && !p_.is_fluid(j);
       const Vec<D> vj = neumann_neighbour
                             ? Vec<D>(wall_velocity(p_.moving_wall[j]) +
-                                     dt * driving_weight(j) * s_.gravity / coefficient_cr(j))
+                                     dt * body_weight(j) * s_.gravity / coefficient_cr(j))
                             : Vec<D>(predicted_[j]);
       double c;
       if (volume_form) {
@@ -705,7 +715,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     const double cr = coefficient_cr(i);
     // Eq. 20 (over the weight of the pressure term in the corrector)
     const double source =
-        mobility_i * cr / (eps * driving_weight(i)) *
+        mobility_i * cr / (eps * pressure_weight(i)) *
         (target / dt * divergence + alpha * eps * (target - p_.density[i]) / (dt * dt));
     rhs(row) = (volume_form ? -volume_i * source : -source) - known;
     x(row) = p_.pressure[i];  // warm start
@@ -798,12 +808,21 @@ double IsphSolver<D>::surface_dirichlet_pressure() const {
 
 template <int D>
 double IsphSolver<D>::coefficient_cr(std::size_t i) const {
-  return porous() ? inertia_coefficient(p_.porosity[i]) : 1.0;
+  // The conservative form has no added mass: C_r's inertia would need its reaction on the solids.
+  return porous() && !conservative_exchange() ? inertia_coefficient(p_.porosity[i]) : 1.0;
 }
 
 template <int D>
-double IsphSolver<D>::driving_weight(std::size_t i) const {
-  return porous() ? s_.resistance.driving_weight(p_.porosity[i]) : 1.0;
+double IsphSolver<D>::pressure_weight(std::size_t i) const {
+  return porous() && !conservative_exchange() ? s_.resistance.driving_weight(p_.porosity[i]) : 1.0;
+}
+
+template <int D>
+double IsphSolver<D>::body_weight(std::size_t i) const {
+  if (!porous()) return 1.0;
+  // The conservative form: the fluid's own weight eps rho V g = m g (Eq. 6's m g / eps carries
+  // the solids' buoyancy, which that form gives the fluid as the reaction of the solids' force).
+  return conservative_exchange() ? p_.porosity[i] : s_.resistance.driving_weight(p_.porosity[i]);
 }
 
 template <int D>
@@ -871,8 +890,13 @@ void IsphSolver<D>::correct(double dt) {
     // eps / C_r / eps: the eps and C_r of Eq. 6 break that symmetry anyway, and there the kernel
     // density of particles among other masses (a zone's face) is far from eps rho0, which the
     // PPE assumed (the porous dam break blows up at t = 0.68 s with 1 / rho_i there).
+    // The conservative form: eps, Eq. 14 divided by rho_i / eps_i, so that m_i times the
+    // interstitial rate is the pair sum m_i sum_j m_j (...) grad W_ij whatever the porosity: the
+    // whole pressure force of the particle's bulk volume (docs/coupling.md).
     const double symmetric_factor =
-        driving_weight(i) * (eps < 1.0 ? (eps / cr) * rho_i / (eps * rho0) : 1.0 / cr);
+        conservative_exchange()
+            ? eps
+            : pressure_weight(i) * (eps < 1.0 ? (eps / cr) * rho_i / (eps * rho0) : 1.0 / cr);
     double factor;  // what multiplies grad in the update of v_bar
     if (s_.corrected_gradient) {
       // First-order consistent gradient: differences of p, renormalized by the kernel's moment
@@ -889,8 +913,8 @@ void IsphSolver<D>::correct(double dt) {
       }
       const double det = moment.determinant();
       if (std::abs(det) > 1e-3)
-        grad = moment.transpose().inverse() * grad;            // else: too few neighbours
-      factor = driving_weight(i) * (eps / cr) / (eps * rho0);  // Eq. 6, rho_bar = eps rho0
+        grad = moment.transpose().inverse() * grad;             // else: too few neighbours
+      factor = pressure_weight(i) * (eps / cr) / (eps * rho0);  // Eq. 6, rho_bar = eps rho0
     } else {
       for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
         const std::size_t j = static_cast<std::size_t>(nbr_[k]);
@@ -1190,6 +1214,7 @@ void IsphSolver<D>::read_state(const io::StateReader& file) {
     p_.porosity = porosity;
   }
   const std::vector<double> mass = p_.mass;
+  const std::vector<Vec<D>> velocity = p_.velocity;  // the conservative form rescales it
   find_neighbours();
   update_porosity();
   update_density_and_surface();
@@ -1197,6 +1222,7 @@ void IsphSolver<D>::read_state(const io::StateReader& file) {
   // kernels from these (adaptive smoothing), and boundary masses follow the porosity.
   if (!porosity.empty()) p_.porosity = std::move(porosity);
   p_.mass = mass;
+  p_.velocity = velocity;
 }
 
 template class IsphSolver<2>;

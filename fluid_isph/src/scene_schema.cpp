@@ -199,6 +199,17 @@ scene::Key fluid_section_schema() {
                   .meaning("archimedes: Eq. 26, rho_f V_s g scaled by the wetted part of the "
                            "kernel; pressure_gradient: -V_s grad p (zero above the free "
                            "surface by itself). Leave solid.buoyancy out then."),
+              Key::choice("momentum", {"eq6", "conservative"})
+                  .fallback("eq6")
+                  .meaning("eq6: the fluid's momentum as Akbari's Eq. 6 has it (weight m g / "
+                           "eps standing for the solids' buoyancy, pressure and drag reaction "
+                           "over eps C_r): fluid plus solids do not conserve momentum; "
+                           "conservative: weight m g, C_r = 1, the whole pressure force of the "
+                           "particle's bulk volume, and the reaction of the solids' drag and "
+                           "buoyancy: momentum changes only by gravity and the walls, to "
+                           "round-off (docs/coupling.md). Not with fluid.porous_zones, "
+                           "fluid.pressure_gradient: corrected or a fluid.resistance.form "
+                           "other than eq6"),
               Key::number("porosity_min")
                   .above(0)
                   .at_most(0.9)

@@ -182,6 +182,28 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
       interaction.drag = drag_law_from_name(drag);
     if (const auto b = in["buoyancy"].as<std::string>(); b != "none")
       interaction.buoyancy = buoyancy_from_name(b);
+    interaction.momentum = momentum_exchange_from_name(in["momentum"].as<std::string>());
+    if (interaction.momentum == MomentumExchange::Conservative) {
+      // Each of these breaks the antisymmetric pairs or the weights the form rests on.
+      const auto refuse = [&](const YAML::Node& node, const std::string& key,
+                              const std::string& why) {
+        throw IsphError(scene.location(node, key) + why +
+                        "; fluid.interaction.momentum: conservative needs it left out (or "
+                        "choose momentum: eq6)");
+      };
+      if (!s.porous_zones.empty())
+        refuse(fluid["porous_zones"], "fluid.porous_zones",
+               "a fixed porous zone's matrix takes a share of the pressure force that no "
+               "solid's reaction carries");
+      if (s.corrected_gradient)
+        refuse(fluid["pressure_gradient"], "fluid.pressure_gradient",
+               "the corrected gradient has no antisymmetric pairs, so the fluid's pressure "
+               "force does not sum to the walls' share");
+      if (s.resistance.form != PorousResistance::Form::eq6)
+        refuse(fluid["resistance"]["form"], "fluid.resistance.form",
+               "the resistance form sets the weights of Eq. 6 that the conservative form "
+               "replaces");
+    }
     interaction.porosity_min = in["porosity_min"].as<double>();
     interaction.slab_depth = in["slab_depth"].as<double>();
     interaction.coupling_width = in["coupling_width"].as<double>();

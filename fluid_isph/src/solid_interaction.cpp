@@ -21,6 +21,12 @@ BuoyancyModel buoyancy_from_name(const std::string& name) {
   throw std::invalid_argument("unknown buoyancy model '" + name + "'");
 }
 
+MomentumExchange momentum_exchange_from_name(const std::string& name) {
+  if (name == "eq6") return MomentumExchange::Eq6;
+  if (name == "conservative") return MomentumExchange::Conservative;
+  throw std::invalid_argument("unknown momentum exchange '" + name + "'");
+}
+
 std::string drag_law_name(DragLaw law) {
   switch (law) {
     case DragLaw::Akbari:
@@ -249,6 +255,8 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
     out.force[k] = force;
   }
   // Reaction on the fluid, gathered per fluid particle so that each thread writes only its own.
+  const bool whole_force = s_.momentum == MomentumExchange::Conservative;
+  const std::vector<Vec<D>>& reacted = whole_force ? out.force : out.drag;
   fluid_force.assign(particles.fluid_count, Vec<D>::Zero());
   double fluid_rate = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : fluid_rate)
@@ -262,7 +270,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
       const double r2 = (xj - solids_.position[k]).squaredNorm();
       if (r2 >= support2) return;
       const double weight = volume[j] * kernel.w(std::sqrt(r2)) / shepard[k];
-      f -= weight * out.drag[k] / force_depth(k);
+      f -= weight * reacted[k] / force_depth(k);
       // The fluid around a bead relaxes towards it together: a uniform change dv of the fluid
       // velocity changes the force on j by K_k w_kj dv, so the rate is sum_k K_k w_kj / m_j.
       rate += drag_factors[k] * weight / force_depth(k);

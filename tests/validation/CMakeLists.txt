@@ -14,7 +14,8 @@ target_compile_definitions(fluid_validation PRIVATE COSIM_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(fluid_validation TEST_PREFIX "validation.fluid." DISCOVERY_TIMEOUT 30
                      PROPERTIES TIMEOUT 600)
 
-add_executable(coupled_validation coupled/packed_bed_test.cpp coupled/settling_test.cpp)
+add_executable(coupled_validation coupled/momentum_balance_test.cpp coupled/packed_bed_test.cpp
+                                  coupled/settling_test.cpp)
 target_link_libraries(coupled_validation PRIVATE isph_core isph_schema dem_core dem_schema
                       GTest::gtest_main)
 target_compile_definitions(coupled_validation PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

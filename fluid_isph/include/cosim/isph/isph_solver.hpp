@@ -239,7 +239,12 @@ class IsphSolver {
   bool in_pressure_system(std::size_t i) const;
   double surface_dirichlet_pressure() const;   // Pa
   double coefficient_cr(std::size_t i) const;  // C_r(eps_i), 1 outside porous media
-  double driving_weight(std::size_t i) const;  // of the pressure, gravity and reaction terms
+  // What multiplies Eq. 6's pressure term, and its gravity and reaction terms, at particle i.
+  double pressure_weight(std::size_t i) const;
+  double body_weight(std::size_t i) const;
+  bool conservative_exchange() const {
+    return interaction_ && interaction_->settings().momentum == MomentumExchange::Conservative;
+  }
   void correct(double dt);
   void keep_out_of_walls(double dt);  // dt: the step just taken
   void check_state() const;

@@ -8,12 +8,17 @@
 // and the fluid particle j receives -F_d,k w_kj. The weights of each solid sum to one, so the
 // drags on fluid plus solids sum to zero to round-off.
 //
-// Buoyancy has no reaction here: Akbari's equation (Eq. 6) already carries it. Multiplied by a
-// particle's mass m = eps rho V (V its bulk volume), Eq. 6 gives it the weight m g / eps = eps
+// Buoyancy has no reaction here in Eq. 6's form (the default): that equation carries it. Multiplied
+// by a particle's mass m = eps rho V (V its bulk volume), Eq. 6 gives it the weight m g / eps = eps
 // rho V g + (1 - eps) rho V g and the full pressure force -V grad p: the second weight term is
 // exactly the reaction of the buoyancy (1 - eps) V rho g on the solids in V, so that a resting
 // bed under still water has the hydrostatic grad p = rho g. Adding the reaction once more would
 // raise the pressure in a bed by the solids' volume fraction.
+//
+// The conservative form (MomentumExchange::Conservative) instead gives the fluid its own weight
+// m g, the whole pressure force of its bulk volume and the reaction of the solids' whole force,
+// buoyancy included, with the same weights as the drag's: then fluid plus solids change their
+// momentum only by gravity and the walls, to round-off (docs/coupling.md).
 //
 // In 2D every bead is a sphere in a slab as deep as its diameter (or `slab_depth`): its volume
 // fraction in the plane is V_s / depth, which is already the 3D porosity of that slab (a
@@ -42,8 +47,6 @@ enum class BuoyancyModel {
   PressureGradient,  // -V_s grad p: vanishes above the free surface by itself
 };
 
-DragLaw drag_law_from_name(const std::string& name);
-BuoyancyModel buoyancy_from_name(const std::string& name);
 std::string drag_law_name(DragLaw law);
 
 // Schiller-Naumann drag coefficient of a sphere at particle Reynolds number re.
@@ -71,6 +74,16 @@ double terminal_speed(DragLaw law, double porosity, double diameter, double soli
                       double fluid_density, double kinematic_viscosity, double gravity,
                       double alpha_c = 200.0, double beta_c = 1.1);
 
+// How the fluid's momentum equation carries the solids (the comment at the top).
+enum class MomentumExchange {
+  Eq6,           // Akbari's Eq. 6: weight m g / eps, pressure and drag reaction over eps C_r
+  Conservative,  // weight m g, C_r = 1, the reaction of the drag and the buoyancy, whole
+};
+
+DragLaw drag_law_from_name(const std::string& name);
+BuoyancyModel buoyancy_from_name(const std::string& name);
+MomentumExchange momentum_exchange_from_name(const std::string& name);
+
 struct InteractionSettings {
   std::optional<DragLaw> drag;            // none: no drag term
   std::optional<BuoyancyModel> buoyancy;  // none: no buoyancy term
@@ -86,6 +99,7 @@ struct InteractionSettings {
   // tolerance and the mean below a tenth of it.
   int initial_relaxation_iterations = 200;
   double initial_relaxation_tolerance = 0.05;
+  MomentumExchange momentum = MomentumExchange::Eq6;
 };
 
 // The solids as the fluid sees them (from the protocol's SolidState).
@@ -134,11 +148,11 @@ class SolidInteraction {
   Fraction solid_fraction(const FluidParticles<D>& particles,
                           const std::vector<double>& boundary_share) const;
 
-  // Eq. 23 and the forces: returns the exchange at each solid and writes the drag's reaction on
-  // each fluid particle into `fluid_force` (N, per unit depth in 2D; sized to the fluid count).
-  // `volume` holds m_j / rho_bar_j of every particle; `grid` is the cell grid of all SPH
-  // particles (with a coupling_width above 1 a grid of the wider support is built here). Also
-  // sets stable_dt().
+  // Eq. 23 and the forces: returns the exchange at each solid and writes the reaction (of the
+  // drag; of the whole force in the conservative form) on each fluid particle into `fluid_force`
+  // (N, per unit depth in 2D; sized to the fluid count). `volume` holds m_j / rho_bar_j of every
+  // particle; `grid` is the cell grid of all SPH particles (with a coupling_width above 1 a grid of
+  // the wider support is built here). Also sets stable_dt().
   SolidExchange<D> exchange(const FluidParticles<D>& particles, const std::vector<double>& volume,
                             const CellGrid<D>& grid, std::vector<Vec<D>>& fluid_force) const;
 

@@ -1,0 +1,128 @@
+// Momentum balance of fluid plus beads (configs/validation/coupled_momentum_balance.yaml, issue
+// 5): with the conservative momentum exchange the fluid's and the beads' momentum change every
+// coupling step by gravity and the walls alone, to round-off; Akbari's Eq. 6 (the paper's form)
+// is measured on the same scene.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../config_scene.hpp"
+#include "../coupled_loop.hpp"
+#include "cosim/dem/scene_schema.hpp"
+#include "cosim/isph/scene_schema.hpp"
+
+namespace {
+
+using namespace cosim;
+
+// kg m/s per unit depth: the fluid's momentum, with the interstitial velocity.
+Vec<2> fluid_momentum(const isph::IsphSolver<2>& fluid) {
+  const auto& p = fluid.particles();
+  Vec<2> total = Vec<2>::Zero();
+  for (std::size_t i = 0; i < p.fluid_count; ++i)
+    total += p.mass[i] * p.velocity[i] / p.porosity[i];
+  return total;
+}
+
+// m: the depth of the slab a 2D bead stands for (the fluid receives its force over this depth).
+double slab_depth(const isph::IsphSolver<2>& fluid, const dem::DemSolver<2>& solid, std::size_t k) {
+  const double depth = fluid.settings().interaction->slab_depth;
+  return depth > 0.0 ? depth : 2.0 * solid.particles().radius[k];
+}
+
+// kg m/s per unit depth: the beads' momentum, each over the depth of its slab.
+Vec<2> bead_momentum(const isph::IsphSolver<2>& fluid, const dem::DemSolver<2>& solid) {
+  const auto& p = solid.particles();
+  Vec<2> total = Vec<2>::Zero();
+  for (std::size_t k = 0; k < p.size(); ++k)
+    total += p.mass[k] * p.velocity[k] / slab_depth(fluid, solid, k);
+  return total;
+}
+
+struct Imbalance {
+  double fluid = 0.0;      // largest |d P_f - dt (M_f g - F_walls - sum_k F_k / depth_k)|
+  double total = 0.0;      // largest |d (P_f + P_s) - dt (M g - F_walls)|
+  double bead_drop = 0.0;  // m, the mean fall of the beads over the run
+  double largest_bead_wall_force = 0.0;  // N: the DEM's walls must not be touched
+};
+
+// Runs the scene with `momentum` (conservative or eq6) and returns the largest imbalances over
+// its steps, each over dt |M g| (M: fluid plus beads, per unit depth).
+Imbalance run_balance(const std::string& momentum) {
+  const auto scene = validation::load_config(
+      "coupled_momentum_balance.yaml",
+      scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()),
+      {{"momentum: conservative", "momentum: " + momentum}});
+  validation::CoupledRun<2> run(scene);
+  const double dt_max = scene.root()["time"]["dt"].as<double>();
+  const double t_end = scene.root()["time"]["end"].as<double>();
+  auto& fluid = run.fluid;
+  auto& solid = run.solid;
+  const Vec<2> g = fluid.settings().gravity;
+  double fluid_mass = 0.0, bead_mass = 0.0;
+  for (std::size_t i = 0; i < fluid.particles().fluid_count; ++i)
+    fluid_mass += fluid.particles().mass[i];
+  for (std::size_t k = 0; k < solid.particles().size(); ++k)
+    bead_mass += solid.particles().mass[k] / slab_depth(fluid, solid, k);
+  const double scale = (fluid_mass + bead_mass) * g.norm();
+  double y0 = 0.0;
+  for (const auto& x : solid.particles().position) y0 += x(1);
+  Imbalance out;
+  while (run.time() < t_end - 1e-12) {
+    // The momentum the step starts from, with the porosity of the last step: the step's update
+    // of the porosity at the beads' new places is part of what is checked.
+    const Vec<2> fluid_before = fluid_momentum(fluid);
+    const Vec<2> beads_before = bead_momentum(fluid, solid);
+    const double dt = run.step(std::min(dt_max, t_end - run.time()));
+    const auto& st = fluid.last_stats();
+    const Vec<2> walls(st.wall_force[0], st.wall_force[1]);
+    Vec<2> on_beads = Vec<2>::Zero();
+    for (std::size_t k = 0; k < solid.particles().size(); ++k)
+      on_beads += fluid.exchange().force[k] / slab_depth(fluid, solid, k);
+    const Vec<2> fluid_change = fluid_momentum(fluid) - fluid_before;
+    const Vec<2> total_change = fluid_change + bead_momentum(fluid, solid) - beads_before;
+    out.fluid = std::max(
+        out.fluid, (fluid_change - dt * (fluid_mass * g - walls - on_beads)).norm() / (dt * scale));
+    out.total =
+        std::max(out.total, (total_change - dt * ((fluid_mass + bead_mass) * g - walls)).norm() /
+                                (dt * scale));
+    out.largest_bead_wall_force = std::max(out.largest_bead_wall_force, solid.wall_force().norm());
+  }
+  double y1 = 0.0;
+  for (const auto& x : solid.particles().position) y1 += x(1);
+  out.bead_drop = (y0 - y1) / static_cast<double>(solid.particles().size());
+  return out;
+}
+
+}  // namespace
+
+// The exchange's weights sum to one at every bead and each pair of fluid particles (and each
+// fluid-wall pair) exchanges equal and opposite pressure and viscous forces, so the balance
+// holds to the round-off of sums over some 600 fluid particles and their pairs (measured: see
+// docs/validation.md); 1e-9 leaves room for that and fails at any missing term.
+TEST(MomentumBalance, FluidPlusBeadsConservedToRoundOff) {
+  const Imbalance m = run_balance("conservative");
+  std::printf(
+      "conservative exchange: largest momentum imbalance per step %.2g dt M g (fluid alone "
+      "against its forces %.2g); beads fell %.1f mm on average\n",
+      m.total, m.fluid, 1e3 * m.bead_drop);
+  EXPECT_EQ(m.largest_bead_wall_force, 0.0) << "a bead touched a wall: the balance has no term "
+                                               "for it here";
+  EXPECT_GT(m.bead_drop, 0.005) << "the cloud did not sink: nothing was tested";
+  EXPECT_LT(m.fluid, 1e-9);
+  EXPECT_LT(m.total, 1e-9);
+}
+
+// Eq. 6 gives the fluid the weight m g / eps and divides the drag's reaction by eps C_r: fluid
+// plus beads change their momentum by more than their weight. The test shows that the check
+// above sees it (an imbalance far above round-off) and prints by how much.
+TEST(MomentumBalance, Eq6FormIsNotConservative) {
+  const Imbalance m = run_balance("eq6");
+  std::printf("eq6 exchange: largest momentum imbalance per step %.3g dt M g; beads fell %.1f mm\n",
+              m.total, 1e3 * m.bead_drop);
+  EXPECT_GT(m.total, 1e-4);
+}
