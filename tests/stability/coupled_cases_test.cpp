@@ -122,18 +122,31 @@ TEST(CoupledHardCases, DISABLED_BeadCloudFallsIntoStillWater) {
 // bounded over the whole run. The scene names adaptive smoothing: with one h a fluid particle in
 // the bed has too few neighbours for its kernel density to come down to eps rho0 (up to +23 %
 // after the start's relaxation).
-TEST(CoupledHardCases, DenseBedRestsUnderStillWater) {
-  const auto scene = load_hard_case("dense_bed_at_rest.yaml");
+void dense_bed_rests(const char* name, const validation::SceneEdits& edits = {}) {
+  const auto scene = load_hard_case("dense_bed_at_rest.yaml", edits);
   auto poured = dem::build_solver<2>(scene);
   poured.advance(0.3, static_cast<unsigned>(std::ceil(0.3 / poured.stable_dt())));
   for (auto& v : poured.particles().velocity) v.setZero();
   for (auto& w : poured.particles().angular_velocity) w.setZero();
   validation::CoupledRun<2> run(scene, std::move(poured));
   const double d = 2.7e-3;
-  const auto [b, drift] = run_at_rest(run, scene, "dense bed", d, 0.2);
+  const auto [b, drift] = run_at_rest(run, scene, name, d, 0.2);
   EXPECT_LT(drift, 0.05 * d) << "beads creep";
   EXPECT_LT(b.worst_density, 0.01);
   EXPECT_LT(b.worst_pressure, 5.0 * 1000.0 * 9.81 * 0.05);
+}
+
+TEST(CoupledHardCases, DenseBedRestsUnderStillWater) {
+  dense_bed_rests("dense bed");
+}
+
+// The same bed with the conservative momentum exchange (docs/coupling.md) and Eq. 26's buoyancy:
+// with -V_s grad p instead, the kernel density's error enters the bed's hydrostatic gradient in
+// that form and the beads drift 0.061 d (measured), so a bed at rest names archimedes with it.
+TEST(CoupledHardCases, DenseBedRestsWithTheConservativeExchange) {
+  dense_bed_rests(
+      "dense bed, conservative exchange",
+      {{"buoyancy: pressure_gradient}", "buoyancy: archimedes, momentum: conservative}"}});
 }
 
 // A bead at ten times its terminal speed in clear water (eps -> 1 around it): the drag must

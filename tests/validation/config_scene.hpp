@@ -13,12 +13,12 @@
 
 namespace cosim::validation {
 
-// Loads configs/validation/NAME, with textual replacements applied first (for parameter sweeps:
+using SceneEdits = std::vector<std::pair<std::string, std::string>>;
+
+// Loads the scene at `path`, with textual replacements applied first (for parameter sweeps:
 // {"restitution: 0.5", "restitution: 0.1"}). Fails loudly when a replacement does not apply.
-inline scene::Scene load_config(
-    const std::string& name, const scene::Key& schema,
-    const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  const std::string path = std::string(COSIM_SOURCE_DIR) + "/configs/validation/" + name;
+inline scene::Scene load_edited(const std::string& path, const scene::Key& schema,
+                                const SceneEdits& edits) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("missing validation scene " + path);
   std::stringstream buffer;
@@ -30,6 +30,12 @@ inline scene::Scene load_config(
     text.replace(at, from.size(), to);
   }
   return scene::Scene::parse(text, path, schema);
+}
+
+// configs/validation/NAME, edited as load_edited does.
+inline scene::Scene load_config(const std::string& name, const scene::Key& schema,
+                                const SceneEdits& edits = {}) {
+  return load_edited(std::string(COSIM_SOURCE_DIR) + "/configs/validation/" + name, schema, edits);
 }
 
 }  // namespace cosim::validation

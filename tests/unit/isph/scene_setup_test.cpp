@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "solver_from_text.hpp"
 
@@ -166,6 +168,43 @@ fluid:
   for (const auto& t : solver.active_terms())
     warned = warned || t.find("WARNING: every fluid.porous_zones entry has porosity 1") == 0;
   EXPECT_TRUE(warned);
+}
+
+// The conservative momentum exchange rests on antisymmetric pairs and on the solids carrying the
+// whole non-fluid share of the pressure force: a fixed porous zone, the corrected gradient or
+// another resistance form is refused, naming its key and line.
+TEST(SceneSetup, ConservativeExchangeRefusesWhatBreaksIt) {
+  const auto scene_with = [](const std::string& extra) {
+    return R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.01, dt: 1.0e-3}
+geometry:
+  tank: {min: [0, 0], max: [0.05, 0.1]}
+fluid:
+  executable: isph
+  particle_spacing: 0.005
+  regions:
+    - {min: [0, 0], max: [0.05, 0.05]}
+  interaction: {drag: blended, buoyancy: archimedes, momentum: conservative}
+)" + extra;
+  };
+  EXPECT_NO_THROW(solver_from(scene_with(""), "ok.yaml"));
+  const std::vector<std::pair<std::string, std::string>> refused{
+      {"  porous_zones:\n    - {min: [0, 0], max: [0.05, 0.02], porosity: 0.5, d50: 0.01}\n",
+       "refused.yaml:13:5: key 'fluid.porous_zones'"},
+      {"  pressure_gradient: corrected\n", "refused.yaml:12:22: key 'fluid.pressure_gradient'"},
+      {"  resistance: {form: varans}\n", "refused.yaml:12:22: key 'fluid.resistance.form'"},
+  };
+  for (const auto& [extra, where] : refused) {
+    try {
+      solver_from(scene_with(extra), "refused.yaml");
+      ADD_FAILURE() << "accepted: " << extra;
+    } catch (const IsphError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(where), std::string::npos) << what;
+      EXPECT_NE(what.find("momentum: conservative"), std::string::npos) << what;
+    }
+  }
 }
 
 }  // namespace

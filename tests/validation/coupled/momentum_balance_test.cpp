@@ -50,13 +50,13 @@ struct Imbalance {
   double largest_bead_wall_force = 0.0;  // N: the DEM's walls must not be touched
 };
 
-// Runs the scene with `momentum` (conservative or eq6) and returns the largest imbalances over
+// Runs the scene and returns the largest imbalances over
 // its steps, each over dt |M g| (M: fluid plus beads, per unit depth).
-Imbalance run_balance(const std::string& momentum) {
+// `edits` to the scene (validation::load_config).
+Imbalance run_balance(const validation::SceneEdits& edits) {
   const auto scene = validation::load_config(
       "coupled_momentum_balance.yaml",
-      scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()),
-      {{"momentum: conservative", "momentum: " + momentum}});
+      scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()), edits);
   validation::CoupledRun<2> run(scene);
   const double dt_max = scene.root()["time"]["dt"].as<double>();
   const double t_end = scene.root()["time"]["end"].as<double>();
@@ -104,12 +104,12 @@ Imbalance run_balance(const std::string& momentum) {
 // fluid-wall pair) exchanges equal and opposite pressure and viscous forces, so the balance
 // holds to the round-off of sums over some 600 fluid particles and their pairs (measured: see
 // docs/validation.md); 1e-9 leaves room for that and fails at any missing term.
-TEST(MomentumBalance, FluidPlusBeadsConservedToRoundOff) {
-  const Imbalance m = run_balance("conservative");
+void expect_conserved(const char* name, const validation::SceneEdits& edits = {}) {
+  const Imbalance m = run_balance(edits);
   std::printf(
-      "conservative exchange: largest momentum imbalance per step %.2g dt M g (fluid alone "
-      "against its forces %.2g); beads fell %.1f mm on average\n",
-      m.total, m.fluid, 1e3 * m.bead_drop);
+      "%s: largest momentum imbalance per step %.2g dt M g (fluid alone against its forces "
+      "%.2g); beads fell %.1f mm on average\n",
+      name, m.total, m.fluid, 1e3 * m.bead_drop);
   EXPECT_EQ(m.largest_bead_wall_force, 0.0) << "a bead touched a wall: the balance has no term "
                                                "for it here";
   EXPECT_GT(m.bead_drop, 0.005) << "the cloud did not sink: nothing was tested";
@@ -117,11 +117,20 @@ TEST(MomentumBalance, FluidPlusBeadsConservedToRoundOff) {
   EXPECT_LT(m.total, 1e-9);
 }
 
+TEST(MomentumBalance, FluidPlusBeadsConservedToRoundOff) {
+  expect_conserved("conservative exchange, buoyancy -V_s grad p");
+}
+
+TEST(MomentumBalance, FluidPlusBeadsConservedWithArchimedesBuoyancy) {
+  expect_conserved("conservative exchange, buoyancy Eq. 26",
+                   {{"buoyancy: pressure_gradient", "buoyancy: archimedes"}});
+}
+
 // Eq. 6 gives the fluid the weight m g / eps and divides the drag's reaction by eps C_r: fluid
 // plus beads change their momentum by more than their weight. The test shows that the check
 // above sees it (an imbalance far above round-off) and prints by how much.
 TEST(MomentumBalance, Eq6FormIsNotConservative) {
-  const Imbalance m = run_balance("eq6");
+  const Imbalance m = run_balance({{"momentum: conservative", "momentum: eq6"}});
   std::printf("eq6 exchange: largest momentum imbalance per step %.3g dt M g; beads fell %.1f mm\n",
               m.total, 1e3 * m.bead_drop);
   EXPECT_GT(m.total, 1e-4);
