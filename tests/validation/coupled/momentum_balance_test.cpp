@@ -45,9 +45,9 @@ Vec<2> bead_momentum(const isph::IsphSolver<2>& fluid, const dem::DemSolver<2>& 
 
 struct Imbalance {
   double fluid = 0.0;      // largest |d P_f - dt (M_f g - F_walls - sum_k F_k / depth_k)|
-  double total = 0.0;      // largest |d (P_f + P_s) - dt (M g - F_walls)|
+  double total = 0.0;      // largest |d (P_f + P_s) - dt (M g - F_walls - W / depth)|
   double bead_drop = 0.0;  // m, the mean fall of the beads over the run
-  double largest_bead_wall_force = 0.0;  // N: the DEM's walls must not be touched
+  double largest_bead_wall_force = 0.0;  // N: the beads' force W on the walls (the floor)
 };
 
 // Runs the scene and returns the largest imbalances over
@@ -80,16 +80,18 @@ Imbalance run_balance(const validation::SceneEdits& edits) {
     const double dt = run.step(std::min(dt_max, t_end - run.time()));
     const auto& st = fluid.last_stats();
     const Vec<2> walls(st.wall_force[0], st.wall_force[1]);
-    Vec<2> on_beads = Vec<2>::Zero();
+    Vec<2> on_beads = Vec<2>::Zero();  // per unit depth, from the fluid
     for (std::size_t k = 0; k < solid.particles().size(); ++k)
       on_beads += fluid.exchange().force[k] / slab_depth(fluid, solid, k);
+    // per unit depth (all beads have one diameter here): the beads' mean force on the walls
+    const Vec<2> on_walls = solid.wall_force() / slab_depth(fluid, solid, 0);
     const Vec<2> fluid_change = fluid_momentum(fluid) - fluid_before;
     const Vec<2> total_change = fluid_change + bead_momentum(fluid, solid) - beads_before;
     out.fluid = std::max(
         out.fluid, (fluid_change - dt * (fluid_mass * g - walls - on_beads)).norm() / (dt * scale));
-    out.total =
-        std::max(out.total, (total_change - dt * ((fluid_mass + bead_mass) * g - walls)).norm() /
-                                (dt * scale));
+    out.total = std::max(
+        out.total, (total_change - dt * ((fluid_mass + bead_mass) * g - walls - on_walls)).norm() /
+                       (dt * scale));
     out.largest_bead_wall_force = std::max(out.largest_bead_wall_force, solid.wall_force().norm());
   }
   double y1 = 0.0;
@@ -110,8 +112,7 @@ void expect_conserved(const char* name, const validation::SceneEdits& edits = {}
       "%s: largest momentum imbalance per step %.2g dt M g (fluid alone against its forces "
       "%.2g); beads fell %.1f mm on average\n",
       name, m.total, m.fluid, 1e3 * m.bead_drop);
-  EXPECT_EQ(m.largest_bead_wall_force, 0.0) << "a bead touched a wall: the balance has no term "
-                                               "for it here";
+  EXPECT_GT(m.largest_bead_wall_force, 0.0) << "no bead reached the floor: its term was not tested";
   EXPECT_GT(m.bead_drop, 0.005) << "the cloud did not sink: nothing was tested";
   EXPECT_LT(m.fluid, 1e-9);
   EXPECT_LT(m.total, 1e-9);
