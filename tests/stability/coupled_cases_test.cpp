@@ -169,8 +169,9 @@ TEST(CoupledHardCases, SingleFastBeadAtHighPorosity) {
   EXPECT_LT(b.worst_density, 0.01);
   // Not met (docs/validation.md): single-particle spikes reach 27 rho g H ahead of the bead
   // (the target is 10), and the total energy of water and bead rises by about the bead's
-  // kinetic energy: Eq. 6's fluid weight m g / eps is not a conservative force, so this sum is
-  // no conserved quantity of the model. Asserted: no blow-up (spikes below 50 rho g H).
+  // kinetic energy. Not Eq. 6's fluid weight m g / eps: with the conservative momentum exchange
+  // (weight m g) it rises by 0.0172 against 0.0180 J/m (session 12). Asserted: no blow-up (spikes
+  // below 50 rho g H).
   EXPECT_LT(b.worst_pressure, 50.0 * rho * g * depth);
 }
 
