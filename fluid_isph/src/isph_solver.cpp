@@ -563,7 +563,9 @@ void IsphSolver<D>::predict(double dt) {
     // like the pressure and gravity terms of Eq. 6, and like them times w (docs/coupling.md;
     // one factor on all three keeps their balance with each other): then a steady flow
     // through a bed has the pressure gradient of the two-fluid balance eps grad p = beta v_r,
-    // i.e. Ergun's with the ergun law; taken as printed, Eq. 6 would give eps times that.
+    // i.e. Ergun's with the ergun law; taken as printed, Eq. 6 would give eps times that. In the
+    // conservative form (w = eps, C_r = 1) the reaction, of the buoyancy too, changes m v by
+    // itself.
     if (reaction) rate += weight * reaction_[i] / (cr * p_.mass[i]);
     if (viscous) rate += viscous_rate_[i];
     predicted_[i] = p_.velocity[i] + dt * rate;

@@ -4,6 +4,8 @@
 //   PPE        <lap p> = C_r/eps (rho0_bar/dt <div v*> + alpha eps (rho0_bar - <rho_bar>)/dt^2)
 //   corrector  v = v* - dt (eps/C_r) grad p / rho_bar;  x += dt v / eps.
 // Velocities are Darcy velocities v_bar = eps v_f; particles move with v_f (DESIGN.md s. 4).
+// With solids, `fluid.interaction.momentum: conservative` replaces Eq. 6's weights so that fluid
+// plus solids conserve momentum (docs/coupling.md).
 #pragma once
 
 #include <array>
