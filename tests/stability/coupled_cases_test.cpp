@@ -172,12 +172,13 @@ TEST(CoupledHardCases, SingleFastBeadAtHighPorosity) {
   EXPECT_LT(speed, 0.5) << "the drag did not brake the bead";
   EXPECT_GT(bead.position[0](1), 0.0);
   EXPECT_LT(b.worst_density, 0.01);
-  // Not met (docs/validation.md): single-particle spikes reach 27 rho g H ahead of the bead
-  // (the target is 10), and the total energy of water and bead rises by about the bead's
-  // kinetic energy. Not Eq. 6's fluid weight m g / eps: with the conservative momentum exchange
-  // (weight m g) it rises by 0.0172 against 0.0180 J/m (session 12). Asserted: no blow-up (spikes
-  // below 50 rho g H).
-  EXPECT_LT(b.worst_pressure, 50.0 * rho * g * depth);
+  // Since session 12 (the scene's relaxation time, docs/validation.md): the pressure within ten
+  // times the hydrostatic one, and the energy of water and bead never above its start by more
+  // than 1 % of the bead's kinetic energy (drag, viscosity and contacts only dissipate). Before,
+  // with alpha = 0.2 per step at this dt, spikes reached 27 rho g H and the energy rose by about
+  // the bead's kinetic energy.
+  EXPECT_LT(b.worst_pressure, 10.0 * rho * g * depth);
+  EXPECT_LT(b.total_energy_rise, 0.01 * kinetic0 / d);
 }
 
 // Forty beads thrown into still water at 1.5 m/s: large relative velocities where porosity
@@ -203,9 +204,9 @@ TEST(CoupledHardCases, JetOfBeadsIntoStillWater) {
   EXPECT_LT(b.worst_density, 0.01);
   // Within ten times the hydrostatic plus the stagnation pressure of the jet (1.5 m/s).
   EXPECT_LT(b.worst_pressure, 10.0 * (rho * g * depth + 0.5 * rho * 1.5 * 1.5));
-  // Not met (docs/validation.md): the total energy rises by about 6 % of what the beads bring
-  // (see the fast bead: not a conserved quantity of Eq. 6); no blow-up: below their energy.
-  EXPECT_LT(b.total_energy_rise, budget);
+  // The energy of water and beads never above its start by more than 1 % of what the beads
+  // bring (since session 12's scene settings; before, +6 %).
+  EXPECT_LT(b.total_energy_rise, 0.01 * budget);
 }
 
 // One row of beads on the floor of a still tank (1 s here; bench/stability runs 10 s).
