@@ -78,10 +78,9 @@ TEST(FluidHardCases, IsolatedDropletsAndAThinSheetStayBounded) {
   EXPECT_LT(worst_density, 0.01);
   // Bounded: within ten times the hydrostatic plus the stagnation pressure of the impact.
   EXPECT_LT(worst_pressure, 10.0 * (rho * g * pool + 0.5 * rho * impact_speed * impact_speed));
-  // Not met (docs/validation.md): the energy rises by about 4 % of e0 when the sheet lands (the
-  // target is 1 %): the relaxation term of Eq. 20 pushes the particles the impact compressed
-  // apart and adds energy. Asserted: no blow-up (below 5 %).
-  EXPECT_LT(worst_rise, 0.05 * std::abs(e0));
+  // Never above its start by 1 % of e0 (measured in session 12: no rise at all; when the case
+  // was added, +3.8 % as the sheet landed, docs/validation.md).
+  EXPECT_LT(worst_rise, 0.01 * std::abs(e0));
 }
 
 // The gate jumps from rest to 0.68 m/s at t = 0: the water behind it must not pass through the
