@@ -5,9 +5,12 @@
 # 0.30 <= x <= 0.59 m, D50 = 15.9 mm, porosity 0.49. The gate is removed at t = 0 (not
 # modelled). CI resolution dx = 10 mm; bench/fluid_validation runs dx = 5 mm.
 # validation.fluid.PorousDamBreak: free-surface profiles at t = 0.35 ... 1.95 s (target 0.02 m).
-# The resistance takes the volume-averaged form, in which Liu et al. calibrated alpha_c = 200 and
-# beta_c = 1.1; Eq. 6 as printed resists eps = 0.49 times less with the same constants
-# (docs/fluid.md; with it the profiles are 0.032-0.047 m off).
+# The resistance takes the volume-averaged form (Eq. 6 as printed resists eps = 0.49 times less
+# with the same constants; docs/fluid.md) with the constants of Jensen, Jacobsen & Christensen
+# (2014), Coastal Eng. 84:56-72, with which the published VOF reproduction of this case runs
+# (OpenFOAM's porousDamBreak): alpha = 500, beta = 2 (1 + 7.5 / KC) with KC = 128. With Akbari's
+# alpha_c = 200, beta_c = 1.1 (the solver's defaults) the dam passes its water 16-23 % too easily
+# and the late profiles are 0.021-0.025 m off (validation.fluid.PorousDamBreak.Akbari*).
 dimension: 2
 gravity: [0, -9.81]
 # dt = 1 ms (session 11; 2 ms until then): profiles 0.016 / 0.014 / 0.022 / 0.021 / 0.025 m and
@@ -19,7 +22,7 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.01
-  resistance: {form: volume_averaged}
+  resistance: {form: volume_averaged, alpha_c: 500, beta_c: 2.117}
   # A clear-water particle entering the dam needs 1 / eps of its volume: its kernel follows
   # it. Without, the run blows up at the dam's face at dt = 1 ms (t = 1.77 s) and 0.5 ms
   # (0.075 s) (docs/validation.md).

@@ -150,15 +150,14 @@ TEST(Hydrostatic, StaysInPlace) {
   EXPECT_LT(speed, 1e-3 * std::sqrt(9.81 * 0.2));
 }
 
-// Porous dam break of Liu et al. (1999) at dx = 10 mm: water passes through the porous dam
-// (the level behind it rises above the initial 25 mm layer while the reservoir stays above
-// it), no particle is lost, and the RMS distance of the free surface from each of the five
-// measured profiles is printed and kept below 0.03 m. The target is 0.02 m: measured
-// 0.014-0.025 m with the volume-averaged resistance and the 1 ms step the scene names,
-// 0.032-0.047 m with Eq. 6 as printed (docs/validation.md); 0.03 m fails if the resistance
-// loses its form again.
-TEST(PorousDamBreak, WaterSeepsThroughTheDam) {
-  const auto scene = cosim::validation::load_config("isph_porous_dam_break.yaml", schema());
+namespace {
+
+// Porous dam break of Liu et al. (1999) at dx = 10 mm, the scene with `edits`: water passes
+// through the porous dam (the level behind it rises above the initial 25 mm layer while the
+// reservoir stays above it), no particle is lost, and the RMS distance of the free surface from
+// each of the five measured profiles is printed and kept below `tolerance` (m).
+void porous_dam_break(const cosim::validation::SceneEdits& edits, double tolerance) {
+  const auto scene = cosim::validation::load_config("isph_porous_dam_break.yaml", schema(), edits);
   auto fluid = build_solver<2>(scene);
   const std::size_t n = fluid.particles().fluid_count;
   std::ifstream data(std::string(COSIM_SOURCE_DIR) +
@@ -199,13 +198,30 @@ TEST(PorousDamBreak, WaterSeepsThroughTheDam) {
     }
     std::printf("porous dam break t = %.2f s: RMS free-surface error %.4f m over %d points\n", t,
                 std::sqrt(sum / count), count);
-    EXPECT_LT(std::sqrt(sum / count), 0.03) << "free-surface profile at t = " << t << " s";
+    EXPECT_LT(std::sqrt(sum / count), tolerance) << "free-surface profile at t = " << t << " s";
   }
   std::printf("porous dam break: largest mean interior density error %.2f %%\n",
               100 * worst_density);
   EXPECT_EQ(fluid.particles().fluid_count, n);
   EXPECT_GT(surface(0.75), 0.04) << "no water came through the dam";
   EXPECT_GT(surface(0.10), surface(0.75)) << "the reservoir fell below the downstream level";
+}
+
+}  // namespace
+
+// The scene: the resistance constants of Jensen et al. (2014), with which the published VOF
+// reproduction of this case runs (OpenFOAM's porousDamBreak). The 0.02 m: measured
+// 0.019 / 0.014 / 0.014 / 0.009 / 0.008 m (docs/validation.md).
+TEST(PorousDamBreak, ProfilesWithinTwoCentimetresWithJensenConstants) {
+  porous_dam_break({}, 0.02);
+}
+
+// Akbari's alpha_c = 200, beta_c = 1.1 (the solver's defaults): the dam passes its water 16-23 %
+// too easily and the late profiles are 0.021-0.025 m off (measured 0.016 / 0.013 / 0.022 / 0.021
+// / 0.025 m); 0.03 m fails if the resistance loses its form again (Eq. 6 as printed: 0.032-0.047
+// m).
+TEST(PorousDamBreak, AkbariConstantsWithinThreeCentimetres) {
+  porous_dam_break({{"alpha_c: 500, beta_c: 2.117", "alpha_c: 200, beta_c: 1.1"}}, 0.03);
 }
 
 namespace {
