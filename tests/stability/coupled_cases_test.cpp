@@ -67,14 +67,18 @@ Bounds run_to_end(validation::CoupledRun<D>& run, double t_end, double dt_max, d
 
 // A bed that should stay at rest, run to the scene's end (steps of 1 ms): the bounds and the
 // largest bead drift (m), measured from `settle` (s) on; prints the drift, the largest fluid
-// speed and the bounds.
+// speed and the bounds, and checks that the energy of water and beads never rises above its
+// start by 1 % of the still water's potential energy above the floor (nothing works on them).
 std::pair<Bounds, double> run_at_rest(validation::CoupledRun<2>& run, const scene::Scene& scene,
                                       const char* name, double d, double settle = 0.0) {
+  const double water_potential = energy_of(run).fluid;  // at rest: J/m above the floor
   Bounds b = settle > 0.0 ? run_to_end(run, settle, 1e-3, d) : Bounds{};
   const auto start = run.solid.particles().position;
   const Bounds rest = run_to_end(run, scene.root()["time"]["end"].as<double>(), 1e-3, d);
   b.worst_density = std::max(b.worst_density, rest.worst_density);
   b.worst_pressure = std::max(b.worst_pressure, rest.worst_pressure);
+  // each phase's rise over its own start (the second starts lower or at most this much higher)
+  b.total_energy_rise = std::max(b.total_energy_rise, rest.total_energy_rise);
   double drift = 0.0, fluid_speed = 0.0;
   const auto& p = run.solid.particles();
   for (std::size_t k = 0; k < p.size(); ++k)
@@ -84,8 +88,9 @@ std::pair<Bounds, double> run_at_rest(validation::CoupledRun<2>& run, const scen
     fluid_speed = std::max(fluid_speed, (f.velocity[i] / f.porosity[i]).norm());
   std::printf(
       "%s: largest bead drift %.4f d, fluid speed %.4f m/s, mean density error <= %.4f, |p| <= "
-      "%.0f Pa\n",
-      name, drift / d, fluid_speed, b.worst_density, b.worst_pressure);
+      "%.0f Pa, energy rise %.3g J/m\n",
+      name, drift / d, fluid_speed, b.worst_density, b.worst_pressure, b.total_energy_rise);
+  EXPECT_LT(b.total_energy_rise, 0.01 * water_potential) << name;
   return {b, drift};
 }
 
