@@ -146,9 +146,10 @@ TEST(FluidHardCases, GateStartingAt068FromRest) {
   const GateRun r =
       run_gate_from_rest(stability::load_hard_case("gate_from_rest.yaml"), "gate from rest");
   expect_gate_bounds(r);
-  // Not met (docs/validation.md): the energy rises by 4.5 % of e0 by t = 0.06 s (the target is
-  // 1 %; the gate does no such work): the per-step particle shifting of the scene (as in the
-  // main job) stirs the water at this dt = 1e-4 s (docs/fluid.md). Asserted: no blow-up.
+  // With the main job's per-step shifting the energy rises by 4.9 % of e0 by t = 0.05 s (the
+  // gate does no such work): the shifting stirs the water at this dt = 1e-4 s (docs/fluid.md).
+  // The margin stated for this setting is 10 %; the travelled shifting of the next test keeps
+  // 1 %, but costs the main job twice its density error (docs/validation.md).
   EXPECT_LT(r.worst_rise, 0.1 * std::abs(r.e0));
 }
 
