@@ -146,7 +146,7 @@ TEST(FluidHardCases, GateStartingAt068FromRest) {
   const GateRun r =
       run_gate_from_rest(stability::load_hard_case("gate_from_rest.yaml"), "gate from rest");
   expect_gate_bounds(r);
-  // With the main job's per-step shifting the energy rises by 4.9 % of e0 by t = 0.05 s (the
+  // With the main job's per-step shifting the energy rises by 4.5 % of e0 by t = 0.057 s (the
   // gate does no such work): the shifting stirs the water at this dt = 1e-4 s (docs/fluid.md).
   // The margin stated for this setting is 10 %; the travelled shifting of the next test keeps
   // 1 %, but costs the main job twice its density error (docs/validation.md).
