@@ -325,6 +325,10 @@ def sweeps(quick):
         *[("resistance_form", f, {"fluid.resistance.form": f})
           for f in pick(["eq6"], ["eq6", "varans"])],
         *[("adaptive_smoothing", a, {"fluid.adaptive_smoothing": a}) for a in pick([], [False])],
+        # The scene has Jensen et al. (2014)'s constants; Akbari's are the solver's defaults.
+        *[("resistance_constants", c, {"fluid.resistance.alpha_c": 200.0,
+                                       "fluid.resistance.beta_c": 1.1})
+          for c in pick([], ["akbari_200_1.1"])],
     ])
     out["glass_bead"] = (gb, None, "RMS front gap to the finest run / column width", [
         # Coarser than 3 mm the 9 mm gate is thinner than its three particle layers. The
