@@ -19,25 +19,30 @@ namespace {
 
 using namespace cosim;
 
-// kg m/s per unit depth: the fluid's momentum, with the interstitial velocity.
-Vec<2> fluid_momentum(const isph::IsphSolver<2>& fluid) {
+// kg m/s (per unit depth in 2D): the fluid's momentum, with the interstitial velocity.
+template <int D>
+Vec<D> fluid_momentum(const isph::IsphSolver<D>& fluid) {
   const auto& p = fluid.particles();
-  Vec<2> total = Vec<2>::Zero();
+  Vec<D> total = Vec<D>::Zero();
   for (std::size_t i = 0; i < p.fluid_count; ++i)
     total += p.mass[i] * p.velocity[i] / p.porosity[i];
   return total;
 }
 
-// m: the depth of the slab a 2D bead stands for (the fluid receives its force over this depth).
-double slab_depth(const isph::IsphSolver<2>& fluid, const dem::DemSolver<2>& solid, std::size_t k) {
+// m: the depth of the slab a 2D bead stands for (the fluid receives its force over this depth);
+// 1 in 3D.
+template <int D>
+double slab_depth(const isph::IsphSolver<D>& fluid, const dem::DemSolver<D>& solid, std::size_t k) {
+  if constexpr (D == 3) return 1.0;
   const double depth = fluid.settings().interaction->slab_depth;
   return depth > 0.0 ? depth : 2.0 * solid.particles().radius[k];
 }
 
-// kg m/s per unit depth: the beads' momentum, each over the depth of its slab.
-Vec<2> bead_momentum(const isph::IsphSolver<2>& fluid, const dem::DemSolver<2>& solid) {
+// kg m/s (per unit depth in 2D): the beads' momentum, each over the depth of its slab.
+template <int D>
+Vec<D> bead_momentum(const isph::IsphSolver<D>& fluid, const dem::DemSolver<D>& solid) {
   const auto& p = solid.particles();
-  Vec<2> total = Vec<2>::Zero();
+  Vec<D> total = Vec<D>::Zero();
   for (std::size_t k = 0; k < p.size(); ++k)
     total += p.mass[k] * p.velocity[k] / slab_depth(fluid, solid, k);
   return total;
@@ -50,19 +55,18 @@ struct Imbalance {
   double largest_bead_wall_force = 0.0;  // N: the beads' force W on the walls (the floor)
 };
 
-// Runs the scene and returns the largest imbalances over
-// its steps, each over dt |M g| (M: fluid plus beads, per unit depth).
-// `edits` to the scene (validation::load_config).
-Imbalance run_balance(const validation::SceneEdits& edits) {
+// Runs the scene `name` of configs/validation/ with `edits` and returns the largest imbalances
+// over its steps, each over dt |M g| (M: fluid plus beads, per unit depth in 2D).
+template <int D>
+Imbalance run_balance(const std::string& name, const validation::SceneEdits& edits) {
   const auto scene = validation::load_config(
-      "coupled_momentum_balance.yaml",
-      scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()), edits);
-  validation::CoupledRun<2> run(scene);
+      name, scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema()), edits);
+  validation::CoupledRun<D> run(scene);
   const double dt_max = scene.root()["time"]["dt"].as<double>();
   const double t_end = scene.root()["time"]["end"].as<double>();
   auto& fluid = run.fluid;
   auto& solid = run.solid;
-  const Vec<2> g = fluid.settings().gravity;
+  const Vec<D> g = fluid.settings().gravity;
   double fluid_mass = 0.0, bead_mass = 0.0;
   for (std::size_t i = 0; i < fluid.particles().fluid_count; ++i)
     fluid_mass += fluid.particles().mass[i];
@@ -70,23 +74,24 @@ Imbalance run_balance(const validation::SceneEdits& edits) {
     bead_mass += solid.particles().mass[k] / slab_depth(fluid, solid, k);
   const double scale = (fluid_mass + bead_mass) * g.norm();
   double y0 = 0.0;
-  for (const auto& x : solid.particles().position) y0 += x(1);
+  for (const auto& x : solid.particles().position) y0 += x(D - 1);
   Imbalance out;
   while (run.time() < t_end - 1e-12) {
     // The momentum the step starts from, with the porosity of the last step: the step's update
     // of the porosity at the beads' new places is part of what is checked.
-    const Vec<2> fluid_before = fluid_momentum(fluid);
-    const Vec<2> beads_before = bead_momentum(fluid, solid);
+    const Vec<D> fluid_before = fluid_momentum(fluid);
+    const Vec<D> beads_before = bead_momentum(fluid, solid);
     const double dt = run.step(std::min(dt_max, t_end - run.time()));
     const auto& st = fluid.last_stats();
-    const Vec<2> walls(st.wall_force[0], st.wall_force[1]);
-    Vec<2> on_beads = Vec<2>::Zero();  // per unit depth, from the fluid
+    Vec<D> walls;
+    for (int a = 0; a < D; ++a) walls(a) = st.wall_force[static_cast<std::size_t>(a)];
+    Vec<D> on_beads = Vec<D>::Zero();  // (per unit depth in 2D) from the fluid
     for (std::size_t k = 0; k < solid.particles().size(); ++k)
       on_beads += fluid.exchange().force[k] / slab_depth(fluid, solid, k);
-    // per unit depth (all beads have one diameter here): the beads' mean force on the walls
-    const Vec<2> on_walls = solid.wall_force() / slab_depth(fluid, solid, 0);
-    const Vec<2> fluid_change = fluid_momentum(fluid) - fluid_before;
-    const Vec<2> total_change = fluid_change + bead_momentum(fluid, solid) - beads_before;
+    // the beads' mean force on the walls (per unit depth in 2D: all beads have one diameter here)
+    const Vec<D> on_walls = solid.wall_force() / slab_depth(fluid, solid, 0);
+    const Vec<D> fluid_change = fluid_momentum(fluid) - fluid_before;
+    const Vec<D> total_change = fluid_change + bead_momentum(fluid, solid) - beads_before;
     out.fluid = std::max(
         out.fluid, (fluid_change - dt * (fluid_mass * g - walls - on_beads)).norm() / (dt * scale));
     out.total = std::max(
@@ -95,7 +100,7 @@ Imbalance run_balance(const validation::SceneEdits& edits) {
     out.largest_bead_wall_force = std::max(out.largest_bead_wall_force, solid.wall_force().norm());
   }
   double y1 = 0.0;
-  for (const auto& x : solid.particles().position) y1 += x(1);
+  for (const auto& x : solid.particles().position) y1 += x(D - 1);
   out.bead_drop = (y0 - y1) / static_cast<double>(solid.particles().size());
   return out;
 }
@@ -106,8 +111,10 @@ Imbalance run_balance(const validation::SceneEdits& edits) {
 // fluid-wall pair) exchanges equal and opposite pressure and viscous forces, so the balance
 // holds to the round-off of sums over some 600 fluid particles and their pairs (measured: see
 // docs/validation.md); 1e-9 leaves room for that and fails at any missing term.
-void expect_conserved(const char* name, const validation::SceneEdits& edits = {}) {
-  const Imbalance m = run_balance(edits);
+template <int D = 2>
+void expect_conserved(const char* name, const validation::SceneEdits& edits = {},
+                      const std::string& scene = "coupled_momentum_balance.yaml") {
+  const Imbalance m = run_balance<D>(scene, edits);
   std::printf(
       "%s: largest momentum imbalance per step %.2g dt M g (fluid alone against its forces "
       "%.2g); beads fell %.1f mm on average\n",
@@ -122,6 +129,12 @@ TEST(MomentumBalance, FluidPlusBeadsConservedToRoundOff) {
   expect_conserved("conservative exchange, buoyancy -V_s grad p");
 }
 
+// The same in 3D (coupled_momentum_balance_3d.yaml: 20 beads in a 30 mm square tank).
+TEST(MomentumBalance, FluidPlusBeadsConservedToRoundOffIn3D) {
+  expect_conserved<3>("3D, conservative exchange, buoyancy -V_s grad p", {},
+                      "coupled_momentum_balance_3d.yaml");
+}
+
 TEST(MomentumBalance, FluidPlusBeadsConservedWithArchimedesBuoyancy) {
   expect_conserved("conservative exchange, buoyancy Eq. 26",
                    {{"buoyancy: pressure_gradient", "buoyancy: archimedes"}});
@@ -131,7 +144,8 @@ TEST(MomentumBalance, FluidPlusBeadsConservedWithArchimedesBuoyancy) {
 // plus beads change their momentum by more than their weight. The test shows that the check
 // above sees it (an imbalance far above round-off) and prints by how much.
 TEST(MomentumBalance, Eq6FormIsNotConservative) {
-  const Imbalance m = run_balance({{"momentum: conservative", "momentum: eq6"}});
+  const Imbalance m = run_balance<2>("coupled_momentum_balance.yaml",
+                                     {{"momentum: conservative", "momentum: eq6"}});
   std::printf("eq6 exchange: largest momentum imbalance per step %.3g dt M g; beads fell %.1f mm\n",
               m.total, 1e3 * m.bead_drop);
   EXPECT_GT(m.total, 1e-4);
