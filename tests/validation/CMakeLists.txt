@@ -23,7 +23,7 @@ gtest_discover_tests(coupled_validation TEST_PREFIX "validation.coupled." DISCOV
                      PROPERTIES TIMEOUT 600)
 
 # Coupled cases with the real processes (cosim + isph + dem).
-foreach(case glass_bead_dam_break)
+foreach(case glass_bead_dam_break glass_bead_dam_break_conservative)
   add_test(NAME validation.coupled.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/coupled/cases.py
                    ${CMAKE_BINARY_DIR}/bin ${case})

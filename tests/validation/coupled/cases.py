@@ -19,7 +19,17 @@ def glass_bead_dam_break(bindir):
     """The README's main job at CI length (until the surge reaches the far wall): water front
     ahead of the bead front, no fluid particle or bead through a wall, the interior fluid
     density (its volume) within 1 % of its reference at every step, the beads' mass exact."""
+    _glass_bead_dam_break(bindir, {})
+
+
+def glass_bead_dam_break_conservative(bindir):
+    """The same with the conservative momentum exchange (docs/coupling.md)."""
+    _glass_bead_dam_break(bindir, {"momentum": "conservative"}, "momentum exchange: conservative")
+
+
+def _glass_bead_dam_break(bindir, interaction, *log_lines):
     scene = yaml.safe_load(open(os.path.join(ROOT, "configs", "glass_bead_dam_break.yaml")))
+    scene["fluid"]["interaction"].update(interaction)
     scene["time"]["end"] = 0.34
     scene["output"] = {"frame_interval": 0.02, "progress": "off"}
     scene["checkpoint"] = {"interval": 0.2}
@@ -30,7 +40,8 @@ def glass_bead_dam_break(bindir):
     os.remove(work)
     run(timeout=600)
     run.expect_exit(0)
-    run.expect_log("drag on the solids and its reaction: blended", "initial particle relaxation")
+    run.expect_log("drag on the solids and its reaction: blended", "initial particle relaxation",
+                   *log_lines)
     tank_lo = np.array(scene["geometry"]["tank"]["min"])
     tank_hi = np.array(scene["geometry"]["tank"]["max"])
     dx = scene["fluid"]["particle_spacing"]
