@@ -14,11 +14,14 @@
 
 using namespace cosim::dem;
 
-TEST(BeadColumn, GateReleaseStaysBounded) {
+namespace {
+
+void gate_release_stays_bounded(const char* name, const cosim::validation::SceneEdits& edits = {}) {
   const std::string path = std::string(COSIM_SOURCE_DIR) + "/configs/glass_bead_column_dry.yaml";
-  const auto scene = cosim::scene::Scene::load(
+  const auto scene = cosim::validation::load_edited(
       path,
-      cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()));
+      cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema()),
+      edits);
   auto solver = build_solver<2>(scene);
   const double e0 = solver.energy().total();
   double lowest_potential = solver.energy().potential, worst_excess = 0.0, worst_overlap = 0.0;
@@ -35,16 +38,32 @@ TEST(BeadColumn, GateReleaseStaysBounded) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       ASSERT_TRUE(p.position[i](0) > 0 && p.position[i](0) < 0.3 && p.position[i](1) > 0 &&
                   p.position[i](1) < 0.2)
-          << "bead id " << p.id[i] << " left the tank at t = " << solver.time();
+          << name << ": bead id " << p.id[i] << " left the tank at t = " << solver.time();
     }
   }
   double x_max = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) x_max = std::max(x_max, p.position[i](0));
   std::printf(
-      "bead column: front at x = %.3f m, largest overlap %.4f d, largest energy excess %.4f "
-      "of the released potential energy\n",
-      x_max, worst_overlap, worst_excess);
+      "%s: front at x = %.3f m, largest overlap %.4f d, largest energy excess %.4f of the "
+      "released potential energy\n",
+      name, x_max, worst_overlap, worst_excess);
   EXPECT_GT(x_max, 0.065) << "no bead passed the gate: the case tests nothing";
   EXPECT_LT(worst_overlap, 0.05);
   EXPECT_LT(worst_excess, 0.01);
+}
+
+}  // namespace
+
+TEST(BeadColumn, GateReleaseStaysBounded) {
+  gate_release_stays_bounded("bead column");
+}
+
+// Stiff contacts with the step nearer its limit: the spring 100 times stiffer (the contact time
+// 10 times shorter) and 10 steps per contact time instead of 20 (velocity Verlet of an undamped
+// spring is unstable above 0.64 t_c); the same bounds.
+TEST(BeadColumn, StiffContactsWithFewerStepsPerContact) {
+  gate_release_stays_bounded(
+      "bead column, k = 1e5 N/m, t_c / 10",
+      {{"contact: {stiffness: 1000, restitution: 0.5, friction: 0.2}",
+        "contact: {stiffness: 1.0e5, restitution: 0.5, friction: 0.2}\n  steps_per_contact: 10"}});
 }
