@@ -109,7 +109,7 @@ Imbalance run_balance(const std::string& name, const validation::SceneEdits& edi
 
 // The exchange's weights sum to one at every bead and each pair of fluid particles (and each
 // fluid-wall pair) exchanges equal and opposite pressure and viscous forces, so the balance
-// holds to the round-off of sums over some 600 fluid particles and their pairs (measured: see
+// holds to the round-off of sums over 400 (2D) or 1,200 (3D) fluid particles and their pairs (see
 // docs/validation.md); 1e-9 leaves room for that and fails at any missing term.
 template <int D = 2>
 void expect_conserved(const char* name, const validation::SceneEdits& edits = {},
