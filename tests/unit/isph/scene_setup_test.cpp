@@ -148,9 +148,9 @@ fluid:
   EXPECT_GT(differs / scale, 1e-6);
 }
 
-// A porous zone of porosity 1 resists nothing: said at start.
-TEST(SceneSetup, PorousZoneOfPorosityOneIsAWarning) {
-  const std::string text = R"(dimension: 2
+// A 5 cm water layer in a tank 5 cm wide; `fluid_keys` end the fluid section (from line 11).
+std::string water_layer_scene(const std::string& fluid_keys) {
+  return R"(dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.01, dt: 1.0e-3}
 geometry:
@@ -160,10 +160,15 @@ fluid:
   particle_spacing: 0.005
   regions:
     - {min: [0, 0], max: [0.05, 0.05]}
-  porous_zones:
-    - {min: [0, 0], max: [0.05, 0.02], porosity: 1.0, d50: 0.01}
-)";
-  const auto solver = solver_from(text, "zone.yaml");
+)" + fluid_keys;
+}
+
+// A porous zone of porosity 1 resists nothing: said at start.
+TEST(SceneSetup, PorousZoneOfPorosityOneIsAWarning) {
+  const auto solver = solver_from(
+      water_layer_scene(
+          "  porous_zones:\n    - {min: [0, 0], max: [0.05, 0.02], porosity: 1.0, d50: 0.01}\n"),
+      "zone.yaml");
   bool warned = false;
   for (const auto& t : solver.active_terms())
     warned = warned || t.find("WARNING: every fluid.porous_zones entry has porosity 1") == 0;
@@ -175,18 +180,8 @@ fluid:
 // another resistance form is refused, naming its key and line.
 TEST(SceneSetup, ConservativeExchangeRefusesWhatBreaksIt) {
   const auto scene_with = [](const std::string& extra) {
-    return R"(dimension: 2
-gravity: [0, -9.81]
-time: {end: 0.01, dt: 1.0e-3}
-geometry:
-  tank: {min: [0, 0], max: [0.05, 0.1]}
-fluid:
-  executable: isph
-  particle_spacing: 0.005
-  regions:
-    - {min: [0, 0], max: [0.05, 0.05]}
-  interaction: {drag: blended, buoyancy: archimedes, momentum: conservative}
-)" + extra;
+    return water_layer_scene(
+        "  interaction: {drag: blended, buoyancy: archimedes, momentum: conservative}\n" + extra);
   };
   EXPECT_NO_THROW(solver_from(scene_with(""), "ok.yaml"));
   const std::vector<std::pair<std::string, std::string>> refused{
