@@ -271,6 +271,8 @@ void DemSolver<D>::compute_forces(double h) {
       for (std::size_t b = 0; b <= threads; ++b) block_bounds_[b] = n * b / threads;
     }
     block_seconds_.assign(threads, 0.0);
+    cross_owners_.resize(threads);
+    cross_pairs_before_.resize(threads);
 #pragma omp parallel reduction(+ : normal_calls, friction_calls, rolling_calls)
     {
       const auto start = Clock::now();
@@ -279,11 +281,39 @@ void DemSolver<D>::compute_forces(double h) {
       const bool balanced = blocks == threads;
       const std::size_t lo = balanced ? block_bounds_[block] : n * block / blocks;
       const std::size_t hi = balanced ? block_bounds_[block + 1] : n * (block + 1) / blocks;
+      auto& owners = cross_owners_[block];
+      auto& before = cross_pairs_before_[block];
+      owners.clear();
+      before.assign(1, 0);
       for (std::size_t i = lo; i < hi; ++i) {
         cross_start_[i] = static_cast<std::size_t>(
             std::lower_bound(list_.begin() + static_cast<long>(list_start_[i]),
                              list_.begin() + static_cast<long>(list_start_[i + 1]), hi) -
             list_.begin());
+        if (cross_start_[i] < list_start_[i + 1]) {
+          owners.push_back(i);
+          before.push_back(before.back() + list_start_[i + 1] - cross_start_[i]);
+        }
+      }
+      // The pairs into later blocks lie along the blocks' borders, nearly all in the lower
+      // blocks: every thread takes an equal share of them, so that none waits for the others
+      // at the barrier. Their sides go to the reverse places whoever evaluates them.
+      std::vector<std::size_t> my_owners;
+      if (blocks > 1) {
+#pragma omp barrier
+        std::size_t total = 0;
+        for (std::size_t b = 0; b < blocks; ++b) total += cross_pairs_before_[b].back();
+        const std::size_t share_lo = total * block / blocks;
+        const std::size_t share_hi = total * (block + 1) / blocks;
+        std::size_t offset = 0;  // cross pairs of the lower blocks
+        for (std::size_t b = 0; b < blocks && offset < share_hi; ++b) {
+          const auto& count = cross_pairs_before_[b];
+          for (std::size_t o = 0; o + 1 < count.size(); ++o) {
+            const std::size_t first = offset + count[o];  // an owner goes where its first pair does
+            if (first >= share_lo && first < share_hi) my_owners.push_back(cross_owners_[b][o]);
+          }
+          offset += count.back();
+        }
       }
       for (int phase = 0; phase < 2; ++phase) {  // 0: pairs into later blocks, 1: the rest
         const bool cross = phase == 0;
@@ -302,7 +332,9 @@ void DemSolver<D>::compute_forces(double h) {
             p_.torque[j] = torque;
           }
         }
-        for (std::size_t i = lo; i < hi; ++i) {
+        const std::size_t owner_count = cross ? my_owners.size() : hi - lo;
+        for (std::size_t o = 0; o < owner_count; ++o) {
+          const std::size_t i = cross ? my_owners[o] : lo + o;
           const Vec<D> xi_pos = p_.position[i];
           const double ri = p_.radius[i];
           Vec<D> own_force = Vec<D>::Zero();
