@@ -241,14 +241,15 @@ void DemSolver<D>::compute_forces(double h) {
   // Every particle sums its contact forces in one order: the pairs in which it is the partner,
   // in increasing order of the owner, then its own pairs; then gravity (and buoyancy) plus that
   // sum, then its walls. So the result depends neither on the thread count nor on when the list
-  // was built. Pass 1 evaluates each pair once, by its owner (the lower index), which keeps
-  // the tangential spring. Each thread owns a contiguous block of particles. A pair whose
-  // partner lies in a later block (the tail of the owner's sorted list) is evaluated first and
-  // leaves both sides at the partner's reverse place; after a barrier each thread starts its
-  // particles' sums from those places, then goes through its owners in increasing order,
-  // adding each in-block pair's partner side straight into the partner's sum (which by then
-  // holds the pairs of all lower owners). One thread is one block with no such pairs. Pass 2
-  // adds the body force and the walls.
+  // was built. Pass 1 evaluates each pair once, in its owner's (the lower index's) list slot,
+  // which keeps the tangential spring. Each thread owns a contiguous block of particles. A pair
+  // whose partner lies in a later block (the tail of the owner's sorted list) is evaluated
+  // first, by whichever thread has it in its equal share of such pairs, and leaves both sides
+  // at the partner's reverse place; after a barrier each thread starts its particles' sums from
+  // those places, then goes through its owners in increasing order, adding each in-block pair's
+  // partner side straight into the partner's sum (which by then holds the pairs of all lower
+  // owners). One thread is one block with no such pairs. Pass 2 adds the body force and the
+  // walls.
   const std::size_t pairs = list_.size();
   pair_force_.resize(pairs);
   pair_torque_i_.resize(pairs);
@@ -273,6 +274,7 @@ void DemSolver<D>::compute_forces(double h) {
     block_seconds_.assign(threads, 0.0);
     cross_owners_.resize(threads);
     cross_pairs_before_.resize(threads);
+    cross_share_.resize(threads);
 #pragma omp parallel reduction(+ : normal_calls, friction_calls, rolling_calls)
     {
       const auto start = Clock::now();
@@ -298,7 +300,8 @@ void DemSolver<D>::compute_forces(double h) {
       // The pairs into later blocks lie along the blocks' borders, nearly all in the lower
       // blocks: every thread takes an equal share of them, so that none waits for the others
       // at the barrier. Their sides go to the reverse places whoever evaluates them.
-      std::vector<std::size_t> my_owners;
+      auto& my_owners = cross_share_[block];
+      my_owners.clear();
       if (blocks > 1) {
 #pragma omp barrier
         std::size_t total = 0;

@@ -133,9 +133,10 @@ class DemSolver {
   // belongs to a later thread's block leaves both sides at that place.
   std::vector<std::size_t> reverse_start_, slot_reverse_, reverse_owner_;
   std::vector<std::size_t> cross_start_;  // per particle: its first slot in a later block
-  // Per block: the owners with pairs into later blocks and the running count of those pairs
-  // (scratch: which thread evaluates a cross pair changes no sum's order).
-  std::vector<std::vector<std::size_t>> cross_owners_, cross_pairs_before_;
+  // Per block: the owners with pairs into later blocks and the running count of those pairs;
+  // per thread: the owners whose such pairs it evaluates (scratch: which thread evaluates a
+  // pair changes no sum's order).
+  std::vector<std::vector<std::size_t>> cross_owners_, cross_pairs_before_, cross_share_;
   // Particle index where each thread's block starts (and n), moved each step towards equal
   // times of the blocks (block_seconds_, s): a scratch that does not change any result.
   std::vector<std::size_t> block_bounds_;
