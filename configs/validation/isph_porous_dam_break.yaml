@@ -4,7 +4,8 @@
 # 0.29 m wide filled to 0.35 m, a 0.025 m water layer over the whole bottom, porous dam
 # 0.30 <= x <= 0.59 m, D50 = 15.9 mm, porosity 0.49. The gate is removed at t = 0 (not
 # modelled). CI resolution dx = 10 mm; bench/fluid_validation runs dx = 5 mm.
-# validation.fluid.PorousDamBreak: free-surface profiles at t = 0.35 ... 1.95 s (target 0.02 m).
+# validation.fluid.PorousDamBreak: free-surface profiles at t = 0.35 ... 1.95 s (target 0.02 m)
+# and the volume (0.5 %).
 # The resistance takes the volume-averaged form (Eq. 6 as printed resists eps = 0.49 times less
 # with the same constants; docs/fluid.md) with the constants of Jensen, Jacobsen & Christensen
 # (2014), Coastal Eng. 84:56-72, with which the published VOF reproduction of this case runs
@@ -13,9 +14,9 @@
 # and the late profiles are 0.021-0.025 m off (validation.fluid.PorousDamBreak.Akbari*).
 dimension: 2
 gravity: [0, -9.81]
-# dt = 1 ms (session 11; 2 ms until then): profiles 0.016 / 0.014 / 0.022 / 0.021 / 0.025 m and
-# volume within 0.67 %, against 0.016 / 0.015 / 0.024 / 0.024 / 0.028 m and 1.21 % at 2 ms; at
-# 0.5 ms the surface sprays and the late profiles drift (docs/validation.md).
+# dt = 1 ms (session 11; 2 ms until then; with Akbari's constants 1.21 % of volume at 2 ms against
+# 0.67 % at 1 ms); at 0.5 ms the tail water's sloshing is chaotic (docs/validation.md). With the
+# keys below: profiles 0.019 / 0.014 / 0.014 / 0.011 / 0.010 m, volume within 0.47 %.
 time: {end: 1.95, dt: 1.0e-3}
 geometry:
   tank: {min: [0, 0], max: [0.89, 0.58]}
@@ -27,6 +28,11 @@ fluid:
   # it. Without, the run blows up at the dam's face at dt = 1 ms (t = 1.77 s) and 0.5 ms
   # (0.075 s) (docs/validation.md).
   adaptive_smoothing: true
+  # The dam's faces: eps goes from 1 to 0.49 over about 50 mm at this spacing (0.5 < eps < 0.97;
+  # 27 mm with one pass, 26 mm at dx = 5 mm), a few stones D50 wide as the rock's face is rough.
+  # With one pass the water rushing into the upstream face at t = 0.1 s compresses by 0.64 %
+  # (0.47 % with three; the profiles move by at most 2 mm: docs/validation.md).
+  porosity_smoothing: 3
   regions:
     - {min: [0, 0], max: [0.29, 0.35]}
     - {min: [0.29, 0], max: [0.89, 0.025]}

@@ -155,8 +155,10 @@ namespace {
 // Porous dam break of Liu et al. (1999) at dx = 10 mm, the scene with `edits`: water passes
 // through the porous dam (the level behind it rises above the initial 25 mm layer while the
 // reservoir stays above it), no particle is lost, and the RMS distance of the free surface from
-// each of the five measured profiles is printed and kept below `tolerance` (m).
-void porous_dam_break(const cosim::validation::SceneEdits& edits, double tolerance) {
+// each of the five measured profiles is printed and kept below `tolerance` (m), and the mean
+// interior density error (the volume) below `volume_tolerance` at every step.
+void porous_dam_break(const cosim::validation::SceneEdits& edits, double tolerance,
+                      double volume_tolerance) {
   const auto scene = cosim::validation::load_config("isph_porous_dam_break.yaml", schema(), edits);
   auto fluid = build_solver<2>(scene);
   const std::size_t n = fluid.particles().fluid_count;
@@ -202,6 +204,7 @@ void porous_dam_break(const cosim::validation::SceneEdits& edits, double toleran
   }
   std::printf("porous dam break: largest mean interior density error %.2f %%\n",
               100 * worst_density);
+  EXPECT_LT(worst_density, volume_tolerance);
   EXPECT_EQ(fluid.particles().fluid_count, n);
   EXPECT_GT(surface(0.75), 0.04) << "no water came through the dam";
   EXPECT_GT(surface(0.10), surface(0.75)) << "the reservoir fell below the downstream level";
@@ -210,18 +213,18 @@ void porous_dam_break(const cosim::validation::SceneEdits& edits, double toleran
 }  // namespace
 
 // The scene: the resistance constants of Jensen et al. (2014), with which the published VOF
-// reproduction of this case runs (OpenFOAM's porousDamBreak). The 0.02 m: measured
-// 0.019 / 0.014 / 0.014 / 0.009 / 0.008 m (docs/validation.md).
+// reproduction of this case runs (OpenFOAM's porousDamBreak). The 0.02 m and 0.5 %:
+// measured 0.019 / 0.014 / 0.014 / 0.011 / 0.010 m and 0.47 % (docs/validation.md).
 TEST(PorousDamBreak, ProfilesWithinTwoCentimetresWithJensenConstants) {
-  porous_dam_break({}, 0.02);
+  porous_dam_break({}, 0.02, 0.005);
 }
 
 // Akbari's alpha_c = 200, beta_c = 1.1 (the solver's defaults): the dam passes its water 16-23 %
-// too easily and the late profiles are 0.021-0.025 m off (measured 0.016 / 0.013 / 0.022 / 0.021
-// / 0.025 m); 0.03 m fails if the resistance loses its form again (Eq. 6 as printed: 0.032-0.047
-// m).
+// too easily and the late profiles are 0.023-0.027 m off (measured 0.016 / 0.017 / 0.023 / 0.024
+// / 0.027 m, volume 0.55 %); 0.03 m fails if the resistance loses its form again (Eq. 6 as
+// printed: 0.032-0.047 m).
 TEST(PorousDamBreak, AkbariConstantsWithinThreeCentimetres) {
-  porous_dam_break({{"alpha_c: 500, beta_c: 2.117", "alpha_c: 200, beta_c: 1.1"}}, 0.03);
+  porous_dam_break({{"alpha_c: 500, beta_c: 2.117", "alpha_c: 200, beta_c: 1.1"}}, 0.03, 0.01);
 }
 
 namespace {
