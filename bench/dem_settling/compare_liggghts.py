@@ -27,6 +27,11 @@ LATTICES = {"10k": (25, 25, 16), "50k": (50, 50, 20)}  # beads along x, y, z
 SETTLE, STEPS = 10000, 2000
 
 
+def beads_of(size):
+    nx, ny, nz = LATTICES[size]
+    return nx * ny * nz
+
+
 def ours(build, lattice, threads, work):
     out = os.path.join(work, "ours.csv")
     if os.path.exists(out):
@@ -75,7 +80,7 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         for size in args.sizes:
             lattice = LATTICES[size]
-            beads = lattice[0] * lattice[1] * lattice[2]
+            beads = beads_of(size)
             subprocess.run([sys.executable, os.path.join(HERE, "gen_dem.py")] +
                            [str(n) for n in lattice] + ["12345", os.path.join(work, size)],
                            check=True, stdout=subprocess.DEVNULL)
@@ -101,7 +106,7 @@ def main():
         writer.writerows(rows)
     print("\nbeads  threads  ours ahead  median ratio")
     for size in args.sizes:
-        beads = LATTICES[size][0] * LATTICES[size][1] * LATTICES[size][2]
+        beads = beads_of(size)
         for threads in args.threads:
             ratios = [r["ratio"] for r in rows if r["beads"] == beads and r["threads"] == threads]
             print("%6d  %7d  %4d of %d  %12.2f" % (beads, threads, sum(x >= 1 for x in ratios),
