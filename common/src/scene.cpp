@@ -264,6 +264,20 @@ std::string Scene::settings_yaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
+bool Scene::names(const std::string& dotted) const {
+  YAML::Node node = YAML::Load(text_);
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t dot = dotted.find('.', from);
+    const std::string key = dotted.substr(from, dot == std::string::npos ? dot : dot - from);
+    if (!node.IsMap() || !node[key]) return false;
+    const YAML::Node child = node[key];
+    node.reset(child);  // rebinds (operator= would write into the tree)
+    if (dot == std::string::npos) return true;
+    from = dot + 1;
+  }
+}
+
 SceneError::SceneError(std::vector<SceneIssue> issues)
     : std::runtime_error([&] {
         std::string text;

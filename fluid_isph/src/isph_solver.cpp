@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "cosim/common/hdf5_io.hpp"
 
 namespace cosim::isph {
@@ -52,6 +54,7 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
       p_(std::move(particles)),
       walls_(std::move(walls)),
       kernel_(s_.kernel, s_.smoothing_ratio * s_.spacing),
+      shifting_(s_.shifting, s_.spacing, kernel_),
       ppe_(s_.solver, s_.solver_tolerance, s_.solver_max_iterations, s_.solver_reuses_hierarchy),
       zones_(s_.porous_zones, s_.tank_lo, s_.tank_hi, s_.porous_face_width) {
   if (s_.interaction)
@@ -142,9 +145,10 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
           (*in.buoyancy == BuoyancyModel::Archimedes ? "archimedes (Eq. 26)" : "-V_s grad p"));
   }
   if (walls_move()) terms.push_back("moving walls");
-  if (s_.shifting > 0)
-    terms.push_back("particle shifting (A = " + std::to_string(s_.shifting) +
-                    (s_.shifting_by_distance ? ", by the distance travelled)" : ", per step)"));
+  if (s_.shifting.coefficient > 0)
+    terms.push_back("particle shifting (A = " + std::to_string(s_.shifting.coefficient) +
+                    (s_.shifting.travelled ? ", by the distance travelled)"
+                                           : ", per step of the flow's own time scale)"));
   if (s_.adaptive_smoothing) terms.push_back("smoothing length following the particle volume");
   if (s_.half_layer_surface_pressure && !s_.corrected_gradient)
     terms.push_back(
@@ -200,7 +204,7 @@ void IsphSolver<D>::find_neighbours() {
   }
   const double support_per_h = kernel_.support() / kernel_.h();
   grid_.build(p_.position, support);
-  nbr_start_.assign(n + 1, 0);
+  nbrs_.start.assign(n + 1, 0);
   std::vector<std::size_t> count(n, 0);
   // Fluid and wall particles see everything; dummy particles need no neighbours.
   auto visit = [&](std::size_t i, auto&& use) {
@@ -223,26 +227,26 @@ void IsphSolver<D>::find_neighbours() {
     visit(i, [&](int, const Vec<D>&, double) { ++c; });
     count[i] = c;
   }
-  for (std::size_t i = 0; i < n; ++i) nbr_start_[i + 1] = nbr_start_[i] + count[i];
-  const std::size_t pairs = nbr_start_[n];
-  nbr_.resize(pairs);
-  nbr_r_.resize(pairs);
-  nbr_w_.resize(pairs);
-  nbr_f_.resize(pairs);
+  for (std::size_t i = 0; i < n; ++i) nbrs_.start[i + 1] = nbrs_.start[i] + count[i];
+  const std::size_t pairs = nbrs_.start[n];
+  nbrs_.index.resize(pairs);
+  nbrs_.r.resize(pairs);
+  nbrs_.w.resize(pairs);
+  nbrs_.f.resize(pairs);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = nbr_start_[i];
+    std::size_t k = nbrs_.begin(i);
     visit(i, [&](int j, const Vec<D>& r, double r2) {
       const double dist = std::sqrt(r2);
-      nbr_[k] = j;
-      nbr_r_[k] = r;
+      nbrs_.index[k] = j;
+      nbrs_.r[k] = r;
       if (adaptive) {
         const double h = 0.5 * (smoothing_[i] + smoothing_[static_cast<std::size_t>(j)]);
-        nbr_w_[k] = kernel_.w_at(dist, h);
-        nbr_f_[k] = dist > 0 ? kernel_.dw_dr_at(dist, h) / dist : 0.0;
+        nbrs_.w[k] = kernel_.w_at(dist, h);
+        nbrs_.f[k] = dist > 0 ? kernel_.dw_dr_at(dist, h) / dist : 0.0;
       } else {
-        nbr_w_[k] = kernel_.w(dist);
-        nbr_f_[k] = dist > 0 ? kernel_.dw_dr(dist) / dist : 0.0;
+        nbrs_.w[k] = kernel_.w(dist);
+        nbrs_.f[k] = dist > 0 ? kernel_.dw_dr(dist) / dist : 0.0;
       }
       ++k;
     });
@@ -261,7 +265,7 @@ void IsphSolver<D>::update_porosity() {
   for (std::size_t i = 0; i < n; ++i) {
     value[i] = i < p_.fluid_count ? zones_.at(p_.position[i]) : zones_.at_boundary(p_.position[i]);
   }
-  if (nbr_start_.size() != n + 1) {  // before the first neighbour search
+  if (nbrs_.start.size() != n + 1) {  // before the first neighbour search
     p_.porosity = value;
     return;
   }
@@ -272,8 +276,8 @@ void IsphSolver<D>::update_porosity() {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < p_.fluid_count; ++i) {
       double share = 0.0;
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        if (!p_.is_fluid(static_cast<std::size_t>(nbr_[k]))) share += nbr_w_[k];
+      for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+        if (!p_.is_fluid(nbrs_.neighbour(k))) share += nbrs_.w[k];
       }
       outside[i] = share * s_.lattice_volume;
     }
@@ -341,9 +345,9 @@ void IsphSolver<D>::smooth(std::vector<double>& value) const {
     const double w0 = self_weight(i);
     double num = w0 * value[i];
     double den = w0;
-    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-      num += nbr_w_[k] * value[nbr_[k]];
-      den += nbr_w_[k];
+    for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+      num += nbrs_.w[k] * value[nbrs_.neighbour(k)];
+      den += nbrs_.w[k];
     }
     next[i] = num / den;
   }
@@ -434,6 +438,21 @@ const SolidExchange<D>& IsphSolver<D>::refresh_exchange() {
 }
 
 template <int D>
+double IsphSolver<D>::smallest_moment_eigenvalue(std::size_t i) const {
+  // M = -sum_j V_j grad W_ij (x_i - x_j)^T, with each neighbour's reference volume m / (eps
+  // rho0): the identity where the kernel is filled, whatever the particles' arrangement.
+  Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
+  for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+    const std::size_t j = nbrs_.neighbour(k);
+    const double volume = p_.mass[j] / (p_.porosity[j] * s_.density);
+    moment -= volume * nbrs_.f[k] * nbrs_.r[k] * nbrs_.r[k].transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> eigen;
+  eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
+  return eigen.eigenvalues()(0);
+}
+
+template <int D>
 void IsphSolver<D>::update_density_and_surface() {
   kernel_density_.resize(p_.size());
   for (std::size_t i = p_.fluid_count; i < p_.size(); ++i) {
@@ -447,8 +466,8 @@ void IsphSolver<D>::update_density_and_surface() {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.is_dummy(i)) continue;
     double rho = p_.mass[i] * self_weight(i);
-    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k)
-      rho += p_.mass[nbr_[k]] * nbr_w_[k];
+    for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k)
+      rho += p_.mass[nbrs_.neighbour(k)] * nbrs_.w[k];
     p_.density[i] = rho;  // <rho_bar_i>, Eq. 24 in particle form
     const double target = p_.porosity[i] * s_.density;
     bool at_surface = rho < s_.free_surface_threshold * target;
@@ -460,10 +479,16 @@ void IsphSolver<D>::update_density_and_surface() {
       // fixed porous zones: at their sharp faces the seepage case then blows up at t = 0.09 s
       // (docs/fluid.md).
       double filled = p_.mass[i] / p_.porosity[i] * self_weight(i);
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k)
-        filled += p_.mass[nbr_[k]] / p_.porosity[nbr_[k]] * nbr_w_[k];
+      for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k)
+        filled += p_.mass[nbrs_.neighbour(k)] / p_.porosity[nbrs_.neighbour(k)] * nbrs_.w[k];
       at_surface = filled < s_.free_surface_threshold * s_.density;
     }
+    // The density alone mistakes a disordered interior for surface (a lattice jittered by 0.1
+    // dx puts 12 % of the interior below 0.97): a surface particle's kernel must also be
+    // truncated, the smallest eigenvalue of its moment matrix below 0.75 (about 0.48 in a flat
+    // surface's top row, 0.9 in the row below, 0.85-0.97 inside a jittered lattice; Marrone et
+    // al. 2010 use the same bound).
+    if (at_surface) at_surface = smallest_moment_eigenvalue(i) < 0.75;
     p_.free_surface[i] = at_surface;
     // The SPH sums weight each neighbour by its volume m / rho. Inside, the kernel density keeps
     // the volumes tiling space even where masses meet a different porosity (a clear-water
@@ -500,12 +525,12 @@ void IsphSolver<D>::predict(double dt) {
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < nf; ++i) {
         Eigen::Matrix<double, D, D> grad = Eigen::Matrix<double, D, D>::Zero();
-        for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+          const std::size_t j = nbrs_.neighbour(k);
           const Vec<D> vj =
               p_.is_fluid(j) ? Vec<D>(p_.velocity[j]) : wall_velocity(p_.moving_wall[j]);
           const double vol = p_.mass[j] / kernel_density_[j];
-          grad += vol * (vj - p_.velocity[i]) * (nbr_f_[k] * nbr_r_[k]).transpose();
+          grad += vol * (vj - p_.velocity[i]) * (nbrs_.f[k] * nbrs_.r[k]).transpose();
         }
         const Eigen::Matrix<double, D, D> strain = 0.5 * (grad + grad.transpose());
         eddy_viscosity_[i] =
@@ -529,8 +554,8 @@ void IsphSolver<D>::predict(double dt) {
         const double nu_i = nu_e[i];
         Vec<D> lap = Vec<D>::Zero();  // Eq. 15 applied to v_bar, times nu_E
         Vec<D> lap_walls = Vec<D>::Zero(), lap_moving_walls = Vec<D>::Zero();
-        for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+        for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+          const std::size_t j = nbrs_.neighbour(k);
           const double rho_j = kernel_density_[j];
           const bool wall = !p_.is_fluid(j);
           const Vec<D> vj = wall ? wall_velocity(p_.moving_wall[j]) : Vec<D>(p_.velocity[j]);
@@ -538,8 +563,8 @@ void IsphSolver<D>::predict(double dt) {
           // viscosity that differs between them the pair still exchanges equal and opposite
           // momentum; at a wall the fluid particle's own.
           const double nu_pair = wall ? nu_i : 0.5 * (nu_i + nu_e[j]);
-          const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
-                                     nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+          const double coefficient = p_.mass[j] * (rho_i + rho_j) / (rho_i * rho_j) * nbrs_.f[k] *
+                                     nbrs_.r[k].squaredNorm() / (nbrs_.r[k].squaredNorm() + eta2);
           const Vec<D> term = coefficient * nu_pair * (p_.velocity[i] - vj);
           lap += term;
           if (wall) {
@@ -633,16 +658,16 @@ void IsphSolver<D>::solve_pressure(double dt) {
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count);
   Eigen::VectorXd x(count);
   // The rows are written straight into compressed storage: particle i's row has room for its
-  // neighbours and the diagonal at nbr_start_[i] + i, and is compacted below (triplets and
+  // neighbours and the diagonal at nbrs_.begin(i) + i, and is compacted below (triplets and
   // setFromTriplets cost more than the coefficients: bench/fluid_scaling, docs/performance.md).
-  ppe_columns_.resize(nbr_.size() + n);
-  ppe_values_.resize(nbr_.size() + n);
+  ppe_columns_.resize(nbrs_.pairs() + n);
+  ppe_values_.resize(nbrs_.pairs() + n);
   std::vector<int> row_size(static_cast<std::size_t>(count) + 1, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const long row = unknown[i];
     if (row < 0) continue;
-    const std::size_t slot0 = nbr_start_[i] + i;
+    const std::size_t slot0 = nbrs_.begin(i) + i;
     std::size_t slot = slot0;
     const auto add_entry = [&](long column, double value) {
       ppe_columns_[slot] = static_cast<int>(column);
@@ -656,9 +681,9 @@ void IsphSolver<D>::solve_pressure(double dt) {
     double diagonal = 0.0;
     double known = 0.0;  // the row's terms in pressures that are not unknowns
     const double volume_i = p_.mass[i] / rho_i;
-    for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-      const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-      const Vec<D> grad = nbr_f_[k] * nbr_r_[k];
+    for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+      const std::size_t j = nbrs_.neighbour(k);
+      const Vec<D> grad = nbrs_.f[k] * nbrs_.r[k];
       const double rho_j = kernel_density_[j];
       // With extrapolated wall pressure a boundary particle stands for fluid that moves with the
       // wall and feels gravity like the fluid does, so still water has no divergence at a wall
@@ -677,18 +702,19 @@ void IsphSolver<D>::solve_pressure(double dt) {
         // Laplacian row is multiplied by V_i, so the matrix stays symmetric.
         const double volume_j = p_.mass[j] / rho_j;
         divergence += volume_j * (vj - predicted_[i]).dot(grad);
-        const double shape = nbr_f_[k] * nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+        const double shape =
+            nbrs_.f[k] * nbrs_.r[k].squaredNorm() / (nbrs_.r[k].squaredNorm() + eta2);
         c = 2.0 * volume_i * volume_j * shape;
       } else {
         divergence += p_.mass[j] * (vj - predicted_[i]).dot(grad);
         // Eq. 15 with the masses averaged, so the matrix is symmetric (exact for equal masses).
-        c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * nbr_f_[k] *
-            nbr_r_[k].squaredNorm() / (nbr_r_[k].squaredNorm() + eta2);
+        c = 0.5 * (p_.mass[i] + p_.mass[j]) * (rho_i + rho_j) / (rho_i * rho_j) * nbrs_.f[k] *
+            nbrs_.r[k].squaredNorm() / (nbrs_.r[k].squaredNorm() + eta2);
       }
       if (pair_mobility) c *= 0.5 * (mobility_i + mobility[j]);
       if (neumann_neighbour) {
         // dp/dn = rho0 g.n: p_j - p_i = rho0 g.(x_j - x_i), a known difference.
-        known -= c * rho0 * s_.gravity.dot(nbr_r_[k]);
+        known -= c * rho0 * s_.gravity.dot(nbrs_.r[k]);
         continue;
       }
       // Dummies stay out of the Laplacian: the matrix is symmetric positive definite for every
@@ -733,7 +759,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     const long row = unknown[i];
     if (row < 0) continue;
-    const std::size_t from = nbr_start_[i] + i;
+    const std::size_t from = nbrs_.begin(i) + i;
     const int begin = row_size[static_cast<std::size_t>(row)];
     const int size = row_size[static_cast<std::size_t>(row) + 1] - begin;
     std::copy_n(ppe_columns_.data() + from, size, a.innerIndexPtr() + begin);
@@ -767,7 +793,7 @@ void IsphSolver<D>::solve_pressure(double dt) {
     for (std::size_t w = p_.fluid_count; w < n; ++w) {
       if (p_.is_dummy(w)) continue;
       const auto average = fluid_average(w, [&](std::size_t j, std::size_t k) {
-        return p_.pressure[j] + rho0 * s_.gravity.dot(nbr_r_[k]);
+        return p_.pressure[j] + rho0 * s_.gravity.dot(nbrs_.r[k]);
       });
       p_.pressure[w] = average.value_or(0.0);
     }
@@ -790,11 +816,11 @@ template <int D>
 template <typename Value>
 std::optional<double> IsphSolver<D>::fluid_average(std::size_t i, Value&& value) const {
   double sum = 0.0, weight = 0.0;
-  for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-    const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+  for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+    const std::size_t j = nbrs_.neighbour(k);
     if (!p_.is_fluid(j)) continue;
-    sum += nbr_w_[k] * value(j, k);
-    weight += nbr_w_[k];
+    sum += nbrs_.w[k] * value(j, k);
+    weight += nbrs_.w[k];
   }
   if (!(weight > 0.0)) return std::nullopt;
   return sum / weight;
@@ -847,8 +873,8 @@ void IsphSolver<D>::release_enclosed_groups() {
       const std::size_t i = stack.back();
       stack.pop_back();
       members.push_back(i);
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+      for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+        const std::size_t j = nbrs_.neighbour(k);
         if (!in_pressure_system(j)) continue;
         if (p_.free_surface[j]) {
           anchored = true;
@@ -880,7 +906,7 @@ void IsphSolver<D>::correct(double dt) {
     const auto symmetric_term = [&](std::size_t j, std::size_t k) -> Vec<D> {
       const double rho_j = kernel_density_[j];
       return p_.mass[j] * (p_.pressure[j] / (rho_j * rho_j) + p_.pressure[i] / (rho_i * rho_i)) *
-             (nbr_f_[k] * nbr_r_[k]);
+             (nbrs_.f[k] * nbrs_.r[k]);
     };
     const auto add_wall_share = [&](std::size_t j, const Vec<D>& term) {
       walls += term;
@@ -907,12 +933,12 @@ void IsphSolver<D>::correct(double dt) {
       // matrix B. Exact for a linear pressure field even where the kernel is truncated (the free
       // surface), where Eq. 14 pushes surface particles out of the water.
       Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+      for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+        const std::size_t j = nbrs_.neighbour(k);
         const double volume = p_.mass[j] / kernel_density_[j];
-        const Vec<D> gw = nbr_f_[k] * nbr_r_[k];
+        const Vec<D> gw = nbrs_.f[k] * nbrs_.r[k];
         grad += volume * (p_.pressure[j] - p_.pressure[i]) * gw;
-        moment -= volume * gw * nbr_r_[k].transpose();
+        moment -= volume * gw * nbrs_.r[k].transpose();
         if (!p_.is_fluid(j)) add_wall_share(j, symmetric_term(j, k));
       }
       const double det = moment.determinant();
@@ -920,8 +946,8 @@ void IsphSolver<D>::correct(double dt) {
         grad = moment.transpose().inverse() * grad;             // else: too few neighbours
       factor = pressure_weight(i) * (eps / cr) / (eps * rho0);  // Eq. 6, rho_bar = eps rho0
     } else {
-      for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-        const std::size_t j = static_cast<std::size_t>(nbr_[k]);
+      for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+        const std::size_t j = nbrs_.neighbour(k);
         const Vec<D> term = symmetric_term(j, k);
         grad += term;
         if (!p_.is_fluid(j)) add_wall_share(j, term);
@@ -935,35 +961,12 @@ void IsphSolver<D>::correct(double dt) {
     max_speed = std::max(max_speed, p_.velocity[i].norm() / eps);
   }
   stats_.max_speed = max_speed;
-  if (s_.shifting > 0.0) {
+  if (s_.shifting.coefficient > 0.0) {
     terms_.time("particle_shifting", [&] {
-      // Fickian particle shifting (Lind et al. 2012): move particles down the gradient of their
-      // kernel concentration, by A h^2 grad C per step (or A h |v| dt grad C, in proportion to
-      // the distance travelled, Skillen et al. 2013: per-step shifting stirs still water at
-      // small steps), so that the lattice relaxes to a uniform disordered arrangement instead of
-      // buckling; at the free surface only along it.
-      const double per_step = s_.shifting * kernel_.h() * kernel_.h();
-      const double per_metre = s_.shifting * kernel_.h();  // times the distance travelled
-      const double limit = 0.1 * s_.spacing;
-      shift_.assign(p_.fluid_count, Vec<D>::Zero());
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < p_.fluid_count; ++i) {
-        Vec<D> grad_c = Vec<D>::Zero();
-        for (std::size_t k = nbr_start_[i]; k < nbr_start_[i + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(nbr_[k]);
-          grad_c += p_.mass[j] / kernel_density_[j] * nbr_f_[k] * nbr_r_[k];
-        }
-        const double amount = s_.shifting_by_distance
-                                  ? per_metre * dt * p_.velocity[i].norm() / p_.porosity[i]
-                                  : per_step;
-        Vec<D> shift = -amount * grad_c;
-        if (p_.free_surface[i] && grad_c.norm() > 0) {
-          const Vec<D> normal = grad_c.normalized();
-          shift -= shift.dot(normal) * normal;
-        }
-        if (shift.norm() > limit) shift *= limit / shift.norm();
-        shift_[i] = shift;
-      }
+      std::vector<double> volume(p_.size());
+      for (std::size_t j = 0; j < p_.size(); ++j) volume[j] = p_.mass[j] / kernel_density_[j];
+      shifting_.compute(p_, nbrs_, volume, s_.adaptive_smoothing ? smoothing_ : no_smoothing_, dt,
+                        flow_step(max_speed), shift_);
     });
   }
   // Where each particle was, for the boxes: a particle that enters one is put back through the
@@ -974,7 +977,7 @@ void IsphSolver<D>::correct(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {
     p_.position[i] += dt * p_.velocity[i] / p_.porosity[i];  // interstitial velocity
-    if (s_.shifting > 0.0) p_.position[i] += shift_[i];
+    if (s_.shifting.coefficient > 0.0) p_.position[i] += shift_[i];
   }
   if (walls_move()) {
     terms_.time("moving_walls", [&] {
@@ -1105,6 +1108,15 @@ void IsphSolver<D>::check_state() const {
       throw IsphError(text.str());
     }
   }
+}
+
+template <int D>
+double IsphSolver<D>::flow_step(double max_speed) const {
+  const double h = kernel_.h();
+  double step = std::numeric_limits<double>::infinity();
+  if (max_speed > 0.0) step = s_.cfl * h / max_speed;
+  if (const double g = s_.gravity.norm(); g > 0.0) step = std::min(step, 0.25 * std::sqrt(h / g));
+  return std::isfinite(step) ? step : 0.0;
 }
 
 template <int D>

@@ -30,6 +30,10 @@ scene::Key fluid_section_schema() {
                                 .fallback("0")
                                 .meaning("initial velocity of the region's water (a jet, a "
                                          "splash)"),
+                            Key::number("jitter").at_least(0).at_most(0.5).fallback("0").meaning(
+                                "displacement of each lattice point by up to this "
+                                "fraction of dx along each axis (uniform, the same "
+                                "on every run): a disordered start"),
                         })
           .fallback("[]")
           .meaning("boxes filled with fluid particles on a lattice of spacing dx"));
@@ -83,34 +87,41 @@ scene::Key fluid_section_schema() {
       Key::number("shifting")
           .at_least(0)
           .at_most(2)
-          .fallback("0")
-          .meaning(
-              "Fickian particle shifting coefficient A (Lind et al. 2012; about 0.5); 0: off"));
+          .fallback("0.25")
+          .meaning("Fickian particle shifting coefficient A: each particle moves down the "
+                   "gradient of the particle concentration by D grad C, D = A dx^2 per step of "
+                   "the flow's own time scale (docs/fluid.md; D is capped at 0.4 dx^2, above "
+                   "which shifting itself is unstable); 0: off"));
   keys.push_back(
-      Key::choice("shifting_distance", {"per_step", "travelled"})
-          .fallback("per_step")
-          .meaning("how far shifting moves a particle down its concentration gradient C: "
-                   "per_step: A h^2 grad C every step (Lind et al. 2012), whatever the step; "
-                   "travelled: A h |v| dt grad C, in proportion to the distance the particle "
-                   "moved in the step (Skillen et al. 2013), so still water is not stirred by "
-                   "small steps"));
-  keys.push_back(Key::choice("pressure_gradient", {"symmetric", "corrected"})
-                     .fallback("symmetric")
-                     .meaning("symmetric: Eq. 14; corrected: kernel-renormalized pressure "
-                              "differences, exact for linear fields at the free surface"));
+      Key::choice("shifting_distance", {"flow_step", "travelled"})
+          .fallback("flow_step")
+          .meaning("how far shifting moves a particle in a step dt: flow_step: A dx^2 times dt "
+                   "over the flow's own step (the smaller of the CFL step and 0.25 sqrt(h/g)), "
+                   "so a step cut shorter shifts in proportion; travelled: A dx |v| dt, in "
+                   "proportion to the distance the particle moved (Skillen et al. 2013), zero "
+                   "at rest"));
   keys.push_back(
-      Key::choice("wall_pressure", {"solved", "extrapolated"})
-          .fallback("solved")
-          .meaning("solved: the wall particles are unknowns of the PPE; extrapolated: the fluid's "
-                   "rows carry the Neumann condition dp/dn = rho0 g.n and the wall particles take "
-                   "the fluid's pressure plus the hydrostatic difference (docs/fluid.md)"));
+      Key::choice("pressure_gradient", {"corrected", "symmetric"})
+          .fallback("corrected")
+          .meaning("corrected: kernel-renormalized pressure differences, exact for linear fields "
+                   "at walls and the free surface and unaffected by the disorder of the "
+                   "particles; symmetric: Eq. 14, whose pairs conserve momentum exactly but "
+                   "whose error grows like p / dx (docs/fluid.md). "
+                   "fluid.interaction.momentum: conservative takes symmetric"));
   keys.push_back(
-      Key::choice("surface_pressure", {"zero", "half_layer"})
-          .fallback("zero")
-          .meaning("Dirichlet value of the free-surface particles: zero, or rho0 |g| dx / 2, the "
-                   "weight of the half spacing of water above a surface particle's centre (with "
-                   "pressure_gradient: corrected; Eq. 14 turns the constant into a push at the "
-                   "surface)"));
+      Key::choice("wall_pressure", {"extrapolated", "solved"})
+          .fallback("extrapolated")
+          .meaning("extrapolated: the fluid's rows carry the Neumann condition dp/dn = rho0 g.n "
+                   "and the wall particles take the fluid's pressure plus the hydrostatic "
+                   "difference (docs/fluid.md); solved: the wall particles are unknowns of the "
+                   "PPE (Asai et al. 2012)"));
+  keys.push_back(
+      Key::choice("surface_pressure", {"half_layer", "zero"})
+          .fallback("half_layer")
+          .meaning("Dirichlet value of the free-surface particles: rho0 |g| dx / 2, the weight "
+                   "of the half spacing of water above a surface particle's centre, or zero "
+                   "(the symmetric gradient takes zero: Eq. 14 turns the constant into a push "
+                   "at the surface)"));
   keys.push_back(Key::boolean("viscosity")
                      .fallback("true")
                      .meaning("compute the viscous term (Eq. 15) with kinematic_viscosity"));

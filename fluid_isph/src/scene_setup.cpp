@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <random>
 #include <sstream>
 
 namespace cosim::isph {
@@ -131,8 +132,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     s.relaxation_step = scene.root()["time"]["dt"].as<double>();
   s.free_surface_threshold = fluid["free_surface_threshold"].as<double>();
   s.cfl = fluid["cfl"].as<double>();
-  s.shifting = fluid["shifting"].as<double>();
-  s.shifting_by_distance = fluid["shifting_distance"].as<std::string>() == "travelled";
+  s.shifting.coefficient = fluid["shifting"].as<double>();
+  s.shifting.travelled = fluid["shifting_distance"].as<std::string>() == "travelled";
   s.porosity_smoothing = fluid["porosity_smoothing"].as<int>();
   s.corrected_gradient = fluid["pressure_gradient"].as<std::string>() == "corrected";
   s.extrapolated_wall_pressure = fluid["wall_pressure"].as<std::string>() == "extrapolated";
@@ -203,10 +204,11 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
         refuse(fluid["porous_zones"], "fluid.porous_zones",
                "a fixed porous zone's matrix takes a share of the pressure force that no "
                "solid's reaction carries");
-      if (s.corrected_gradient)
+      if (s.corrected_gradient && scene.names("fluid.pressure_gradient"))
         refuse(fluid["pressure_gradient"], "fluid.pressure_gradient",
                "the corrected gradient has no antisymmetric pairs, so the fluid's pressure "
                "force does not sum to the walls' share");
+      s.corrected_gradient = false;  // Eq. 14: the pairs this form rests on
       if (s.resistance.form != PorousResistance::Form::eq6)
         refuse(fluid["resistance"]["form"], "fluid.resistance.form",
                "the resistance form sets the weights of Eq. 6 that the conservative form "
@@ -221,6 +223,10 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     interaction.beta_c = s.resistance.beta_c;
     s.interaction = interaction;
   }
+  // The half layer's constant surface pressure is a push at the surface under Eq. 14 (the
+  // solver warns when a scene names both): the symmetric gradient takes p = 0 there.
+  if (!s.corrected_gradient && !scene.names("fluid.surface_pressure"))
+    s.half_layer_surface_pressure = false;
   auto zone_eps = [&](const Vec<D>& x) { return zones.at(x); };
 
   // The solid boxes inside the tank: the gate first (wall 0), then the fixed `boxes`; for the
@@ -307,7 +313,12 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
       }
     }
     const Vec<D> velocity = scene::as_vec<D>(region["velocity"]);
-    for (const auto& x : lattice<D>(rlo, rhi, dx)) {
+    const double jitter = region["jitter"].as<double>() * dx;
+    std::mt19937_64 random(r + 1);  // a region's disorder is the same on every run
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    for (Vec<D> x : lattice<D>(rlo, rhi, dx)) {
+      if (jitter > 0.0)
+        for (int a = 0; a < D; ++a) x(a) += jitter * uniform(random);
       // A particle closer than dx/2 to a box overlaps it (to round-off: a region may end
       // exactly at the box's face).
       const double clearance = 0.5 * dx * (1.0 - 1e-6);

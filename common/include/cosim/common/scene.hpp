@@ -37,6 +37,10 @@ class Scene {
   // "file:line:column: key 'KEY': " for an error about `node`.
   std::string location(const YAML::Node& node, const std::string& key) const;
 
+  // Whether the file itself sets the key at `dotted` ("fluid.pressure_gradient"), rather than
+  // leaving it to its default.
+  bool names(const std::string& dotted) const;
+
   // Every setting the run uses, as YAML: the scene's own values and, marked "# default", the
   // defaults of the keys it left out (the schema is the one place defaults are written).
   std::string settings_yaml() const;

@@ -20,6 +20,8 @@
 #include "cosim/common/term_times.hpp"
 #include "cosim/isph/fluid_particles.hpp"
 #include "cosim/isph/kernel.hpp"
+#include "cosim/isph/neighbour_list.hpp"
+#include "cosim/isph/particle_shifting.hpp"
 #include "cosim/isph/porous_zones.hpp"
 #include "cosim/isph/pressure_poisson_solver.hpp"
 #include "cosim/isph/solid_interaction.hpp"
@@ -92,9 +94,8 @@ struct IsphSettings {
   double relaxation_time = 0.0;
   double free_surface_threshold = 0.97;  // <rho_bar> / rho0_bar below this: p = 0
   double cfl = 0.25;
-  double shifting = 0.0;              // A of Fickian particle shifting; 0: off
-  bool shifting_by_distance = false;  // A h |v| dt grad C instead of A h^2 grad C per step
-  bool corrected_gradient = false;    // true: renormalized difference gradient instead of Eq. 14
+  ShiftingSettings shifting;
+  bool corrected_gradient = false;  // true: renormalized difference gradient instead of Eq. 14
   // true: the walls' pressure follows from the fluid (a Neumann condition dp/dn = rho0 g.n in the
   // fluid's PPE rows, boundary pressures extrapolated afterwards) instead of wall particles
   // being PPE unknowns.
@@ -158,6 +159,9 @@ class IsphSolver {
 
   // Largest stable step for the current state (s): CFL, viscous and body-force limits.
   double stable_dt() const;
+  // The flow's own step (s) at a largest speed max_speed: the CFL and body-force limits, those
+  // of the stable step that follow from the flow alone (0 when neither applies).
+  double flow_step(double max_speed) const;
   void step(double dt);  // throws IsphError / PpeError
 
   const FluidParticles<D>& particles() const { return p_; }
@@ -204,6 +208,9 @@ class IsphSolver {
   bool solids_present() const { return interaction_ && interaction_->solids().size() > 0; }
   bool porous() const { return !s_.porous_zones.empty() || solids_present(); }
   void update_density_and_surface();
+  // The smallest eigenvalue of particle i's kernel moment matrix: 1 where its kernel is filled,
+  // about 1/2 at a flat free surface.
+  double smallest_moment_eigenvalue(std::size_t i) const;
   void predict(double dt);
   void solve_pressure(double dt);
   void release_enclosed_groups();
@@ -232,6 +239,7 @@ class IsphSolver {
   FluidParticles<D> p_;
   std::vector<BoxWall<D>> walls_;
   Kernel<D> kernel_;
+  ParticleShifting<D> shifting_;
   CellGrid<D> grid_;
   PressurePoissonSolver ppe_;
   ZonePorosity<D> zones_;  // the porous zones' porosity at a point
@@ -239,14 +247,10 @@ class IsphSolver {
   SolidExchange<D> exchange_;
   std::vector<Vec<D>> reaction_;       // N per fluid particle (per unit depth in 2D)
   std::vector<double> porosity_rate_;  // d eps / dt at each particle's position (1/s); from solids
-  // Neighbour lists (CSR), rebuilt every step: pair k of particle i is j = nbr_[k], with
-  // r_ij = x_i - x_j, W_ij and F_ij = dW/dr / r (so grad_i W_ij = F_ij r_ij).
-  std::vector<std::size_t> nbr_start_;
-  std::vector<int> nbr_;
-  std::vector<Vec<D>> nbr_r_;
-  std::vector<double> nbr_w_, nbr_f_;
-  std::vector<Vec<D>> predicted_;       // v*
-  std::vector<Vec<D>> shift_;           // particle shifting of this step
+  NeighbourList<D> nbrs_;              // rebuilt every step
+  std::vector<Vec<D>> predicted_;      // v*
+  std::vector<Vec<D>> shift_;          // particle shifting of this step
+  const std::vector<double> no_smoothing_;
   std::vector<Vec<D>> start_position_;  // fluid positions at the start of the step (boxes only)
   std::vector<double> eddy_viscosity_;
   std::vector<double> kernel_density_;  // density that sets each particle's volume in the sums
