@@ -77,6 +77,7 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
       }
     });
   }
+  if (s_.corrected_gradient) faces_ = wall_faces<D>(p_, s_.tank_lo, s_.tank_hi, s_.spacing);
   update_porosity();
 }
 
@@ -785,18 +786,8 @@ void IsphSolver<D>::solve_pressure(double dt) {
                          : (p_.is_fluid(i) ? surface_pressure : 0.0);
   }
   if (wall_neumann) {
-    // Wall particles: the kernel-weighted fluid pressure carried to the wall with the
-    // hydrostatic difference (Adami et al. 2012 without the wall's acceleration), the value
-    // the Neumann condition assumed; unclamped, so that a linear field stays linear across the
-    // wall. Dry wall particles: 0.
-#pragma omp parallel for schedule(static)
-    for (std::size_t w = p_.fluid_count; w < n; ++w) {
-      if (p_.is_dummy(w)) continue;
-      const auto average = fluid_average(w, [&](std::size_t j, std::size_t k) {
-        return p_.pressure[j] + rho0 * s_.gravity.dot(nbrs_.r[k]);
-      });
-      p_.pressure[w] = average.value_or(0.0);
-    }
+    extrapolate_boundary_pressure();
+    return;
   }
   // Dummies: the pressure of their wall particle plus the hydrostatic difference, so that the
   // pressure gradient near a wall sees a complete kernel.
@@ -804,12 +795,36 @@ void IsphSolver<D>::solve_pressure(double dt) {
     if (!p_.is_dummy(d) || p_.anchor[d] < 0) continue;
     const std::size_t w = static_cast<std::size_t>(p_.anchor[d]);
     const double hydrostatic = rho0 * s_.gravity.dot(p_.position[d] - p_.position[w]);
-    if (wall_neumann) {
-      p_.pressure[d] = p_.pressure[w] + hydrostatic;
-    } else {
-      p_.pressure[d] = p_.pressure[w] > 0.0 ? p_.pressure[w] + hydrostatic : 0.0;
+    p_.pressure[d] = p_.pressure[w] > 0.0 ? p_.pressure[w] + hydrostatic : 0.0;
+  }
+}
+
+template <int D>
+void IsphSolver<D>::extrapolate_boundary_pressure() {
+  // Every boundary particle, wall or dummy, takes the kernel-weighted pressure of the fluid
+  // particles that see it, carried to it with the hydrostatic difference (Adami et al. 2012
+  // without the wall's acceleration): the value the Neumann condition assumed. Unclamped, so
+  // that a linear field stays linear across the wall. Summed from the fluid's side, so a dummy
+  // needs no neighbour list of its own, and each boundary particle hears only the water that
+  // reaches it: a dummy in the middle of a gate three layers thick is as near the dry face as
+  // the wet one, and a dummy that mirrored its nearest wall particle could take the dry face's
+  // 0 (the still water behind the gate then moved at 0.07 m/s after 0.5 s). A boundary particle
+  // no fluid reaches keeps 0. In order over the fluid: the same sums on any thread count.
+  const std::size_t n = p_.size();
+  std::vector<double> sum(n, 0.0);
+  std::vector<double>& weight = boundary_weight_;
+  weight.assign(n, 0.0);
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
+      const std::size_t b = nbrs_.neighbour(k);
+      if (p_.is_fluid(b)) continue;
+      // r_ib = x_i - x_b: the boundary particle lies at -r_ib from the fluid particle
+      sum[b] += nbrs_.w[k] * (p_.pressure[i] - s_.density * s_.gravity.dot(nbrs_.r[k]));
+      weight[b] += nbrs_.w[k];
     }
   }
+  for (std::size_t b = p_.fluid_count; b < n; ++b)
+    p_.pressure[b] = weight[b] > 0.0 ? sum[b] / weight[b] : 0.0;
 }
 
 template <int D>
@@ -899,9 +914,9 @@ void IsphSolver<D>::correct(double dt) {
     const double eps = p_.porosity[i];
     const double rho_i = kernel_density_[i];
     Vec<D> grad = Vec<D>::Zero();
-    // The walls' share of the pressure term in the symmetric form of Eq. 14, whichever gradient
-    // moves the fluid: each pair's term is antisymmetric, so this is the force between the
-    // fluid and the walls (with Eq. 14 exactly the force that moved the fluid).
+    // With Eq. 14 the walls' share of the pressure term: each pair's term is antisymmetric, so
+    // this is exactly the force between the fluid and the walls that moved the fluid (the
+    // corrected gradient's wall force is the pressure over the wall faces, sum_wall_forces).
     Vec<D> walls = Vec<D>::Zero(), moving_walls = Vec<D>::Zero();
     const auto symmetric_term = [&](std::size_t j, std::size_t k) -> Vec<D> {
       const double rho_j = kernel_density_[j];
@@ -939,7 +954,6 @@ void IsphSolver<D>::correct(double dt) {
         const Vec<D> gw = nbrs_.f[k] * nbrs_.r[k];
         grad += volume * (p_.pressure[j] - p_.pressure[i]) * gw;
         moment -= volume * gw * nbrs_.r[k].transpose();
-        if (!p_.is_fluid(j)) add_wall_share(j, symmetric_term(j, k));
       }
       const double det = moment.determinant();
       if (std::abs(det) > 1e-3)
@@ -1068,6 +1082,22 @@ void IsphSolver<D>::sum_wall_forces() {
   for (std::size_t i = 0; i < p_.fluid_count; ++i) {  // in order: the same sum on any thread count
     all -= from_walls_[i];
     moving -= from_moving_walls_[i];
+  }
+  if (s_.corrected_gradient) {
+    // The pressure's share: its integral over the wetted faces (wall_faces.hpp). The corrected
+    // gradient has no pairs whose wall share would be the force; the pair terms of Eq. 14
+    // read the gate's hydrostatic load 6.8 % low, the faces 0.1 % (dx = 5 mm).
+    const double area = std::pow(s_.spacing, D - 1);
+    for (const auto& face : faces_) {
+      const bool wet = s_.extrapolated_wall_pressure ? boundary_weight_[face.particle] > 0.0
+                                                     : p_.pressure[face.particle] > 0.0;
+      if (!wet) continue;
+      const double p_face = p_.pressure[face.particle] + s_.density * s_.gravity.dot(face.to_face);
+      if (!(p_face > 0.0)) continue;
+      const Vec<D> force = p_face * area * face.normal;
+      all += force;
+      if (face.wall >= 0 && walls_[static_cast<std::size_t>(face.wall)].moving()) moving += force;
+    }
   }
   stats_.wall_force = {};
   stats_.moving_wall_force = {};

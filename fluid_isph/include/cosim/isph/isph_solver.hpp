@@ -25,6 +25,7 @@
 #include "cosim/isph/porous_zones.hpp"
 #include "cosim/isph/pressure_poisson_solver.hpp"
 #include "cosim/isph/solid_interaction.hpp"
+#include "cosim/isph/wall_faces.hpp"
 
 namespace cosim::io {
 class StateWriter;
@@ -214,6 +215,7 @@ class IsphSolver {
   void predict(double dt);
   void solve_pressure(double dt);
   void release_enclosed_groups();
+  void extrapolate_boundary_pressure();  // wall_pressure: extrapolated
   // Kernel-weighted average over particle i's fluid neighbours of value(j, slot); none without
   // fluid neighbours.
   template <typename Value>
@@ -265,6 +267,8 @@ class IsphSolver {
   std::vector<Vec<D>> viscous_rate_;  // scratch of predict: the viscous term per particle
   // N per fluid particle over the step: what the walls (all, and the moving ones) gave it.
   std::vector<Vec<D>> from_walls_, from_moving_walls_;
+  std::vector<WallFace<D>> faces_;       // the wetted wall faces (corrected gradient)
+  std::vector<double> boundary_weight_;  // kernel weight of the fluid that reaches each particle
   void sum_wall_forces();
 };
 
