@@ -28,7 +28,6 @@ law, coupling scheme and width, DEM steps per contact and integrator, the start'
 import argparse
 import copy
 import csv
-import math
 import os
 import subprocess
 import sys
@@ -41,10 +40,11 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import peak_memory  # noqa: E402
 import run_frames  # noqa: E402
+from references import (dam_break_error, hydrostatic_error, packed_bed_error,  # noqa: E402
+                        porous_dam_break_error, restitution_error, settling_error)
 
 # COSIM_BIN: the folder of the executables (the tests point it at their build).
 COSIM = os.path.join(os.environ.get("COSIM_BIN", os.path.join(ROOT, "build", "bin")), "cosim")
-G = 9.81
 
 
 def set_key(tree, dotted, value):
@@ -110,144 +110,6 @@ def finish(folder, wall, rss, scene):
     metrics = np.atleast_1d(np.genfromtxt(os.path.join(folder, "metrics.csv"), delimiter=",", names=True))
     stepping = float(np.sum(metrics["wall_step"]))
     return wall, stepping, rss, len(metrics), scene
-
-
-# --- errors against the references ------------------------------------------------------------
-
-def hydrostatic_error(run, scene):
-    """Mean over the frames of the last 0.5 s of the RMS interior pressure error: the error
-    at one instant swings between about 0.9 and 2.3 % with round-off (the lattice rearranges
-    and its noise is not damped), which would hide the trend of a knob."""
-    depth = 0.2
-    rho = scene["fluid"].get("density", 1000.0)
-    end = scene["time"]["end"]
-    errors = []
-    for t, path in run_frames.frames(run, "fluid"):
-        if t < end - 0.5 - 1e-9:
-            continue
-        x, fields, keep = run_frames.read_frame(path)
-        interior = keep & (fields["free_surface"] == 0)
-        exact = rho * G * (depth - x[interior, 1])
-        errors.append(np.sqrt(np.mean((fields["pressure"][interior] - exact) ** 2)) / (rho * G * depth))
-    return float(np.mean(errors))
-
-
-def martin_moyce():
-    """T and Z of the a = 2.25 in series with T in [1, 3] (the test's range)."""
-    t, z = [], []
-    with open(os.path.join(ROOT, "tests", "validation", "data", "martin_moyce_1952.csv")) as f:
-        for row in csv.DictReader(line for line in f if not line.startswith("#")):
-            if float(row["a_inch"]) == 2.25 and 1.0 <= float(row["T"]) <= 3.0:
-                t.append(float(row["T"]))
-                z.append(float(row["Z"]))
-    return np.array(t), np.array(z)
-
-
-def dam_break_error(run, scene):
-    a = 0.1
-    dx = scene["fluid"]["particle_spacing"]
-    series = []
-    for t, path in run_frames.frames(run, "fluid"):
-        x, _, keep = run_frames.read_frame(path)
-        series.append((t * math.sqrt(2 * G / a), (x[keep, 0].max() + 0.5 * dx) / a))
-    series = np.array(series)
-    t_ref, z_ref = martin_moyce()
-    # The experiment's clock runs late (its column was not released at once).
-    z = np.interp(t_ref - run_frames.MARTIN_MOYCE_RELEASE_OFFSET, series[:, 0], series[:, 1])
-    return float(np.mean(np.abs(z / z_ref - 1.0)))
-
-
-def porous_dam_break_error(run, scene):
-    """The worst of the five profiles' RMS distance (m) from the measured free surface, the
-    surface at x taken as validation.fluid.PorousDamBreak takes it: the highest particle within
-    0.75 dx of x that has another within 1.5 dx, plus dx / 2."""
-    dx = scene["fluid"]["particle_spacing"]
-    data = os.path.join(ROOT, "tests", "validation", "data", "liu_1999_porous_dam_break.csv")
-    measured = np.loadtxt(data, delimiter=",", comments=("#", "t"))
-    frames = run_frames.frames(run, "fluid")
-    worst = 0.0
-    for t in np.unique(measured[:, 0]):
-        _, path = min(frames, key=lambda f: abs(f[0] - t))
-        x, _, keep = run_frames.read_frame(path)
-        x = x[keep][:, :2]
-        # In blocks of rows: the whole distance matrix at 5 mm would take a gigabyte.
-        accompanied = np.zeros(len(x), dtype=bool)
-        for lo in range(0, len(x), 256):
-            block = np.linalg.norm(x[lo:lo + 256, None, :] - x[None, :, :], axis=2)
-            accompanied[lo:lo + 256] = (block < 1.5 * dx).sum(axis=1) >= 2  # itself and one more
-        errors = []
-        for xm, ym in measured[measured[:, 0] == t][:, 1:]:
-            near = accompanied & (np.abs(x[:, 0] - xm) <= 0.75 * dx)
-            errors.append((x[near, 1].max() + 0.5 * dx if near.any() else 0.0) - ym)
-        worst = max(worst, float(np.sqrt(np.mean(np.square(errors)))))
-    return worst
-
-
-def schiller_naumann_terminal_speed(d, rho_s, rho_f, nu):
-    weight = (rho_s - rho_f) * math.pi / 6 * d**3 * G
-    lo, hi = 0.0, 10.0
-    for _ in range(200):
-        v = 0.5 * (lo + hi)
-        re = v * d / nu
-        drag = 3 * math.pi * rho_f * nu * d * v * (1 + 0.15 * re**0.687)
-        lo, hi = (v, hi) if drag < weight else (lo, v)
-    return 0.5 * (lo + hi)
-
-
-def settling_error(run, scene):
-    bead = scene["solid"]["particles"][0]
-    v_exact = schiller_naumann_terminal_speed(bead["diameter"], bead["density"],
-                                              scene["fluid"].get("density", 1000.0),
-                                              scene["fluid"]["kinematic_viscosity"])
-    rows = []
-    for t, path in run_frames.frames(run, "solid"):
-        if t >= 0.15 - 1e-9:
-            x, _, _ = run_frames.read_frame(path)
-            rows.append((t, x[0, -1]))
-    rows = np.array(rows)
-    speed = -np.polyfit(rows[:, 0], rows[:, 1], 1)[0]
-    return abs(speed / v_exact - 1.0)
-
-
-def restitution_error(run, scene):
-    first = run_frames.frames(run, "solid")
-    _, f0 = first[0]
-    _, f1 = first[-1]
-    _, v0, _ = run_frames.read_frame(f0)
-    _, v1, _ = run_frames.read_frame(f1)
-    e = abs(v1["velocity"][0, 0]) / abs(v0["velocity"][0, 0])
-    return abs(e / scene["solid"]["contact"]["restitution"] - 1.0)
-
-
-def packed_bed_error(run, scene):
-    """Pressure gradient inside the bed less the hydrostatic part, between a quarter and three
-    quarters of its length (as validation.coupled.PackedBed), mean over the frames from 0.1 s,
-    against Ergun's for the bed's lattice porosity (touching beads on a square lattice in a
-    slab one diameter deep: eps = 1 - pi / 6) at the superficial speed of the bed."""
-    fluid = scene["fluid"]
-    rho = fluid.get("density", 1000.0)
-    mu = rho * fluid["kinematic_viscosity"]
-    dx = fluid["particle_spacing"]
-    bed = scene["solid"]["fill"][0]
-    d, speed = bed["diameter"], abs(bed["velocity"][1])
-    eps = 1.0 - math.pi / 6.0
-    ergun = 150 * mu * (1 - eps) ** 2 * speed / (eps**3 * d * d) + \
-        1.75 * (1 - eps) * rho * speed**2 / (eps**3 * d)
-    solid = dict(run_frames.frames(run, "solid"))
-    gradients = []
-    for t, path in run_frames.frames(run, "fluid"):
-        if t < 0.1 - 1e-9:
-            continue
-        xs, fs, _ = run_frames.read_frame(solid[min(solid, key=lambda s: abs(s - t))])
-        lo = np.min(xs[:, 1] - 0.5 * fs["diameter"])
-        hi = np.max(xs[:, 1] + 0.5 * fs["diameter"])
-        quarter = 0.25 * (hi - lo)
-        x, fields, keep = run_frames.read_frame(path)
-        y, p = x[keep, 1], fields["pressure"][keep]
-        low = np.abs(y - (lo + quarter)) < dx
-        high = np.abs(y - (hi - quarter)) < dx
-        gradients.append((p[low].mean() - p[high].mean()) / (y[high].mean() - y[low].mean()) - rho * G)
-    return abs(float(np.mean(gradients)) / ergun - 1.0)
 
 
 def front_series(run, scene):
