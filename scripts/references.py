@@ -175,7 +175,7 @@ def seepage_model_fall(scene, h0, end):
     resistance = fluid.get("resistance", {})
     form = resistance.get("form", "eq6")
     alpha_c, beta_c = resistance.get("alpha_c", 200.0), resistance.get("beta_c", 1.1)
-    length = zone["max"][-1] - zone["min"][-1]
+    length = zone["max"][scene["dimension"] - 1] - zone["min"][scene["dimension"] - 1]
     cr = 1.0 + 0.34 * (1.0 - eps) / eps  # Eq. 7
     a = alpha_c * nu * (1 - eps) ** 2 / (eps**3 * d50**2)  # Eq. 9
     b = beta_c * (1 - eps) / (eps**3 * d50)  # Eq. 10
@@ -192,21 +192,22 @@ def seepage_error(run, scene):
     """|fall / model fall - 1| of the water above the porous layer over the run, the surface
     the median over the tank's columns (dx wide) of the top particle above the layer."""
     dx = scene["fluid"]["particle_spacing"]
-    top = scene["fluid"]["porous_zones"][0]["max"][-1]
+    up = scene["dimension"] - 1  # frames hold three coordinates in 2D too
+    top = scene["fluid"]["porous_zones"][0]["max"][up]
     tank = scene["geometry"]["tank"]
     frames = run_frames.frames(run, "fluid")
 
     def height(path):
         x, _, keep = run_frames.read_frame(path)
         x = x[keep]
-        x = x[x[:, -1] >= top]
+        x = x[x[:, up] >= top]
         cells = [int(round((hi - lo) / dx)) for lo, hi in zip(tank["min"][:-1], tank["max"][:-1])]
         index = np.zeros(len(x), dtype=int)
         for a in range(len(cells) - 1, -1, -1):
             k = np.clip(((x[:, a] - tank["min"][a]) / dx).astype(int), 0, cells[a] - 1)
             index = index * cells[a] + k
         tops = np.full(int(np.prod(cells)), -1.0)
-        np.maximum.at(tops, index, x[:, -1])
+        np.maximum.at(tops, index, x[:, up])
         return float(np.median(tops)) + 0.5 * dx - top
 
     h0 = height(frames[0][1])

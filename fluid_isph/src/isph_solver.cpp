@@ -387,7 +387,7 @@ RelaxationResult IsphSolver<D>::relax_initial_state(int max_iterations, double t
   const double time = time_;
   const std::uint64_t steps = steps_;
   const IsphSettings<D> scene_settings = s_;
-  s_.relaxation_step = 0.0;  // the relaxation's own step, not a cut one
+  s_.relaxation_per_flow_step = false;  // the relaxation's own step, without gravity
   s_.relaxation_time = 0.0;
   s_.gravity.setZero();
   s_.viscous = false;
@@ -624,12 +624,17 @@ void IsphSolver<D>::solve_pressure(double dt) {
   const double eta2 = 0.01 * kernel_.h() * kernel_.h();
   const double rho0 = s_.density;
   const bool volume_form = solids_present();
-  // Without the scaling a CFL-cut step and a density error feed each other: the relaxation's
-  // kick alpha delta h / dt raises the speed, the CFL limit cuts the step again (the dam break
-  // at CFL 0.1 collapsed to a 2e-10 s step).
-  double alpha = s_.relaxation_step > 0.0
-                     ? s_.relaxation * std::min(1.0, 2.0 * dt / s_.relaxation_step)
-                     : s_.relaxation;
+  // alpha per step of the flow's own time scale: with alpha per step, a CFL-cut step and a
+  // density error feed each other (the relaxation's kick alpha delta h / dt raises the speed,
+  // the CFL limit cuts the step again: the dam break at CFL 0.1 collapsed to a 2e-10 s step),
+  // and a scene whose coupling step is small (1e-4 s) relaxes twenty times harder.
+  double alpha = s_.relaxation;
+  if (s_.relaxation_per_flow_step) {
+    double v_max = 0.0;
+    for (std::size_t i = 0; i < p_.fluid_count; ++i)
+      v_max = std::max(v_max, p_.velocity[i].norm() / p_.porosity[i]);
+    if (const double step = flow_step(v_max); step > 0.0) alpha *= std::min(1.0, dt / step);
+  }
   if (s_.relaxation_time > 0.0) alpha = std::min(1.0, dt / s_.relaxation_time);
   const std::size_t n = p_.size();
   const bool wall_neumann = s_.extrapolated_wall_pressure;

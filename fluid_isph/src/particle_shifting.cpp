@@ -74,7 +74,9 @@ void ParticleShifting<D>::compute(const FluidParticles<D>& p, const NeighbourLis
       }
       if (outward.norm() > 0.0) {
         const Vec<D> n = outward.normalized();
-        dr -= dr.dot(n) * n;
+        // Only the outward part: a band particle pushed inwards (the lower of two stacked at
+        // the surface) goes back into the water instead of staying on top of the other.
+        if (dr.dot(n) > 0.0) dr -= dr.dot(n) * n;
       } else {
         dr.setZero();
       }

@@ -54,11 +54,11 @@ scene::Key fluid_section_schema() {
       Key::number("relaxation")
           .at_least(0)
           .at_most(1)
-          .fallback("0.2")
-          .meaning(
-              "alpha of the density-relaxation source term (Eq. 20). The default comes from the "
-              "hydrostatic and dam-break scans of docs/validation.md (the paper's 0.01 lets the "
-              "interior compress by 1.7 %)"));
+          .fallback("0.5")
+          .meaning("alpha of the density-relaxation source term (Eq. 20) per step of the flow's "
+                   "own time scale (the smaller of the CFL step and 0.25 sqrt(h/g)): a shorter "
+                   "step dt uses alpha dt over that step, so the relaxation acts at one rate "
+                   "whatever the step (docs/fluid.md)"));
   keys.push_back(Key::number("relaxation_time")
                      .unit("s")
                      .at_least(0)

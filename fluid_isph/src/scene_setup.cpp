@@ -128,8 +128,6 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   s.adaptive_smoothing = fluid["adaptive_smoothing"].as<bool>();
   s.relaxation = fluid["relaxation"].as<double>();
   s.relaxation_time = fluid["relaxation_time"].as<double>();
-  if (scene.root()["time"] && scene.root()["time"]["dt"])
-    s.relaxation_step = scene.root()["time"]["dt"].as<double>();
   s.free_surface_threshold = fluid["free_surface_threshold"].as<double>();
   s.cfl = fluid["cfl"].as<double>();
   s.shifting.coefficient = fluid["shifting"].as<double>();

@@ -86,11 +86,11 @@ struct IsphSettings {
   // true: each particle's h follows its volume, h_i = h (V_i / V_lattice)^(1/D) within [h, 2 h],
   // pairs use the mean; false: one h for all.
   bool adaptive_smoothing = false;
-  double relaxation = 0.2;  // alpha of Eq. 20
-  // s, the scene's time.dt: alpha applies down to half of it; a step that stability limits
-  // cut shorter uses alpha 2 dt / relaxation_step, so the relaxation's velocity alpha delta h /
-  // dt stops growing as the step shrinks. 0: alpha at every step.
-  double relaxation_step = 0.0;
+  double relaxation = 0.5;  // alpha of Eq. 20, per step of the flow's own time scale
+  // true: a step dt shorter than the flow's own step (flow_step) uses alpha dt / flow_step, so
+  // the relaxation acts at one rate whatever the step, and its velocity kick alpha delta h / dt
+  // does not grow as the step shrinks; false: alpha at every step.
+  bool relaxation_per_flow_step = true;
   // s; > 0 replaces alpha by dt / relaxation_time at every step (at most 1).
   double relaxation_time = 0.0;
   double free_surface_threshold = 0.97;  // <rho_bar> / rho0_bar below this: p = 0
