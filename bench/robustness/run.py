@@ -114,10 +114,21 @@ def scenes():
     return out
 
 
-def prepared(path, refinement):
-    """The scene without its numerical keys, refined; and the keys removed."""
+def set_key(tree, dotted, value):
+    *path, last = dotted.split(".")
+    node = tree
+    for k in path:
+        node = node.setdefault(k, {})
+    node[last] = value
+
+
+def prepared(path, refinement, settings=()):
+    """The scene without its numerical keys, refined, with `settings` ((key, value) pairs: an
+    experiment on the formulation) set; and the keys removed."""
     scene = yaml.safe_load(open(path))
     removed = [k for k in NUMERICAL if drop_key(scene, k)]
+    for key, value in settings:
+        set_key(scene, key, value)
     scene["fluid"]["particle_spacing"] = scene["fluid"]["particle_spacing"] / refinement
     scene.setdefault("output", {})["progress"] = "off"
     scene["checkpoint"] = {"interval": 1e9}  # the matrix never resumes
@@ -131,9 +142,9 @@ def first_error(log):
     return "see " + log
 
 
-def run(name, path, refinement, out, reuse):
+def run(name, path, refinement, out, reuse, settings=()):
     """One cell of the matrix: a dict of its figures and its verdict."""
-    scene, removed = prepared(path, refinement)
+    scene, removed = prepared(path, refinement, settings)
     folder = os.path.join(out, "%s@%d" % (name, refinement))
     text = yaml.safe_dump(scene, sort_keys=False)
     scene_path, log = folder + ".yaml", folder + ".log"
@@ -229,6 +240,8 @@ def main():
     parser.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "robustness"))
     parser.add_argument("--reuse", action="store_true", help="keep finished runs of unchanged scenes")
     parser.add_argument("--check", action="store_true", help="exit 1 when a cell fails a bound")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="set a scene key in every cell (an experiment, not the matrix)")
     parser.add_argument("--jobs", type=int, default=1,
                         help="cells run side by side (each cosim on OMP_NUM_THREADS threads)")
     args = parser.parse_args()
@@ -250,7 +263,8 @@ def main():
             dim = yaml.safe_load(open(known[name]))["dimension"]
             cells += [(name, f) for f in REFINEMENTS[dim] + EXTRA.get(name, [])]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        futures = [pool.submit(run, name, known[name], factor, args.out, args.reuse)
+        settings = [(k, yaml.safe_load(v)) for k, _, v in (s.partition("=") for s in args.set)]
+        futures = [pool.submit(run, name, known[name], factor, args.out, args.reuse, settings)
                    for name, factor in cells]
         for future in concurrent.futures.as_completed(futures):
             print(describe(future.result()), flush=True)

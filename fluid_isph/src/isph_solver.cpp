@@ -151,6 +151,7 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
                     (s_.shifting.travelled ? ", by the distance travelled)"
                                            : ", per step of the flow's own time scale)"));
   if (s_.adaptive_smoothing) terms.push_back("smoothing length following the particle volume");
+  terms.insert(terms.end(), s_.setup_notes.begin(), s_.setup_notes.end());
   if (s_.half_layer_surface_pressure && !s_.corrected_gradient)
     terms.push_back(
         "WARNING: fluid.surface_pressure: half_layer with the symmetric gradient (Eq. 14), which "

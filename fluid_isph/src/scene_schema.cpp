@@ -46,10 +46,12 @@ scene::Key fluid_section_schema() {
                      .fallback("1.3")
                      .meaning("smoothing length h / dx"));
   keys.push_back(Key::boolean("adaptive_smoothing")
-                     .fallback("false")
-                     .meaning("each particle's smoothing length follows its volume m / (eps "
-                              "rho), up to twice the lattice's, so that fluid thinned by a bed "
-                              "of solids keeps its neighbours (pairs use the mean h)"));
+                     .fallback("true")
+                     .meaning("in porous media (fluid.porous_zones or solids) each particle's "
+                              "smoothing length follows its volume m / (eps rho), up to twice "
+                              "the lattice's, so that fluid thinned by a bed or a porous layer "
+                              "keeps its neighbours (pairs use the mean h); clear water keeps one "
+                              "h either way"));
   keys.push_back(
       Key::number("relaxation")
           .at_least(0)

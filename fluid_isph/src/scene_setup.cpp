@@ -11,25 +11,51 @@
 namespace cosim::isph {
 namespace {
 
-// Lattice points (lo + (k + 1/2) dx) inside [lo, hi].
+// Whole spacings dx along a length: a length within 1e-6 (relative) of a whole number of
+// spacings is that number (0.1 / 0.01428571429 is 7, not 6.99999999).
+long whole_spacings(double length, double dx) {
+  const double cells = length / dx;
+  const double nearest = std::round(cells);
+  if (std::abs(cells - nearest) <= 1e-6 * std::max(1.0, nearest)) return static_cast<long>(nearest);
+  return std::max(0L, static_cast<long>(std::floor(cells)));
+}
+
+// The coordinates along one axis: `layers` outside each end of [lo, hi], each end's aligned
+// with that end, and lo + (k + 1/2) dx over the whole spacings inside.
+std::vector<double> axis_points(double lo, double hi, double dx, int layers) {
+  std::vector<double> points;
+  for (int k = layers - 1; k >= 0; --k) points.push_back(lo - (k + 0.5) * dx);
+  for (long k = 0; k < whole_spacings(hi - lo, dx); ++k) points.push_back(lo + (k + 0.5) * dx);
+  for (int k = 0; k < layers; ++k) points.push_back(hi + (k + 0.5) * dx);
+  return points;
+}
+
+// The points of the product of one coordinate list per axis.
 template <int D>
-std::vector<Vec<D>> lattice(const Vec<D>& lo, const Vec<D>& hi, double dx) {
-  Eigen::Array<long, D, 1> n;
-  for (int a = 0; a < D; ++a)
-    n(a) = std::max(0L, static_cast<long>(std::floor((hi(a) - lo(a)) / dx + 1e-9)));
+std::vector<Vec<D>> product(const std::array<std::vector<double>, D>& axes) {
+  std::size_t total = 1;
+  for (const auto& a : axes) total *= a.size();
   std::vector<Vec<D>> points;
-  const long total = n.prod();
-  points.reserve(static_cast<std::size_t>(std::max(0L, total)));
-  for (long k = 0; k < total; ++k) {
-    long rest = k;
+  points.reserve(total);
+  for (std::size_t k = 0; k < total; ++k) {
+    std::size_t rest = k;
     Vec<D> x;
     for (int a = 0; a < D; ++a) {
-      x(a) = lo(a) + (static_cast<double>(rest % n(a)) + 0.5) * dx;
-      rest /= n(a);
+      const auto& axis = axes[static_cast<std::size_t>(a)];
+      x(a) = axis[rest % axis.size()];
+      rest /= axis.size();
     }
     points.push_back(x);
   }
   return points;
+}
+
+// Lattice points (lo + (k + 1/2) dx) over the whole spacings inside [lo, hi].
+template <int D>
+std::vector<Vec<D>> lattice(const Vec<D>& lo, const Vec<D>& hi, double dx) {
+  std::array<std::vector<double>, D> axes;
+  for (int a = 0; a < D; ++a) axes[static_cast<std::size_t>(a)] = axis_points(lo(a), hi(a), dx, 0);
+  return product<D>(axes);
 }
 
 // The lattice points to keep so that the local fraction kept follows `keep`: Floyd-Steinberg
@@ -125,7 +151,9 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
                     "must be greater than 0 m for the isph solver");
   }
   s.smoothing_ratio = fluid["smoothing_ratio"].as<double>();
-  s.adaptive_smoothing = fluid["adaptive_smoothing"].as<bool>();
+  // Only porous media (zones or solids) thin the fluid: clear water keeps one h and its code.
+  s.adaptive_smoothing = fluid["adaptive_smoothing"].as<bool>() &&
+                         (fluid["porous_zones"].size() > 0 || fluid["interaction"]);
   s.relaxation = fluid["relaxation"].as<double>();
   s.relaxation_time = fluid["relaxation_time"].as<double>();
   s.free_surface_threshold = fluid["free_surface_threshold"].as<double>();
@@ -267,8 +295,12 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     bool dummy;
   };
   std::vector<BoundaryPoint> boundary;
-  const Vec<D> outer_lo = lo.array() - layers * dx, outer_hi = hi.array() + layers * dx;
-  for (const auto& x : lattice<D>(outer_lo, outer_hi, dx)) {
+  // Each face's layers are aligned with that face, whether or not the tank is a whole number
+  // of spacings long.
+  std::array<std::vector<double>, D> tank_axes;
+  for (int a = 0; a < D; ++a)
+    tank_axes[static_cast<std::size_t>(a)] = axis_points(lo(a), hi(a), dx, layers);
+  for (const auto& x : product<D>(tank_axes)) {
     const bool inside = (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
     if (inside) continue;
     const bool wall = (x.array() > lo.array() - dx).all() && (x.array() < hi.array() + dx).all();
@@ -293,28 +325,31 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     if ((rlo.array() < lo.array() - 1e-12).any() || (rhi.array() > hi.array() + 1e-12).any()) {
       throw IsphError(scene.location(region, key) + "the fluid region reaches outside the tank");
     }
-    // The lattice fills whole cells of dx from `min`: a region that ends at a side wall but is
-    // no whole number of cells long leaves a gap of fluid missing along that wall, which the
-    // density reads as a free surface inside the water. (Under the roof such a gap is the free
-    // surface of a full tank.)
+    // The lattice fills whole spacings. A region that is no whole number of them long is
+    // filled short, from its end at a tank wall if only one end is at one (a gap along a wall
+    // would read as a free surface inside the water), and the log says by how much.
+    std::array<std::vector<double>, D> axes;
     for (int a = 0; a < D; ++a) {
-      const double cells = (rhi(a) - rlo(a)) / dx;
-      const double gap = (cells - std::floor(cells + 1e-9)) * dx;
-      const bool roof = s.gravity(a) < 0;
-      if (!roof && std::abs(rhi(a) - hi(a)) < 1e-12 && gap > 0.25 * dx) {
+      const long cells = whole_spacings(rhi(a) - rlo(a), dx);
+      const double short_by = rhi(a) - rlo(a) - cells * dx;
+      const bool from_high = std::abs(rhi(a) - hi(a)) < 1e-12 && std::abs(rlo(a) - lo(a)) > 1e-12;
+      auto& axis = axes[static_cast<std::size_t>(a)];
+      for (long k = 0; k < cells; ++k)
+        axis.push_back(from_high ? rlo(a) + short_by + (k + 0.5) * dx : rlo(a) + (k + 0.5) * dx);
+      if (cells * dx < rhi(a) - rlo(a) - 1e-6 * dx) {
         std::ostringstream text;
-        text << scene.location(region, key) << "the region is " << cells
-             << " particle spacings long along axis " << a << " and ends at the tank wall: the "
-             << "lattice would leave a " << gap * 1e3 << " mm gap at the wall; make its length "
-             << "a whole number of spacings (dx = " << dx << " m)";
-        throw IsphError(text.str());
+        text << "NOTE: " << scene.location(region, key) << "the region is "
+             << (rhi(a) - rlo(a)) / dx << " particle spacings long along axis " << a
+             << ": filled with " << cells << ", " << short_by * 1e3 << " mm short at its "
+             << (from_high ? "min" : "max") << " end";
+        s.setup_notes.push_back(text.str());
       }
     }
     const Vec<D> velocity = scene::as_vec<D>(region["velocity"]);
     const double jitter = region["jitter"].as<double>() * dx;
     std::mt19937_64 random(r + 1);  // a region's disorder is the same on every run
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    for (Vec<D> x : lattice<D>(rlo, rhi, dx)) {
+    for (Vec<D> x : product<D>(axes)) {
       if (jitter > 0.0)
         for (int a = 0; a < D; ++a) x(a) += jitter * uniform(random);
       // A particle closer than dx/2 to a box overlaps it (to round-off: a region may end

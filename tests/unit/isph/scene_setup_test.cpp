@@ -1,6 +1,7 @@
 // Scene checks of the fluid setup that name what is wrong and where.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,7 +11,8 @@
 namespace cosim::isph {
 namespace {
 
-IsphSolver<2> build(const std::string& tank_width) {
+IsphSolver<2> build(const std::string& tank_width, const std::string& region_min,
+                    const std::string& spacing = "0.003", const std::string& depth = "0.048") {
   const std::string text = R"(dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.01, dt: 1.0e-3}
@@ -19,24 +21,64 @@ geometry:
                            tank_width + R"(, 0.1]}
 fluid:
   executable: isph
-  particle_spacing: 0.003
+  particle_spacing: )" + spacing + R"(
   regions:
-    - {min: [0, 0], max: [)" +
-                           tank_width + R"(, 0.05]}
+    - {min: [)" + region_min + R"(, 0], max: [)" +
+                           tank_width + ", " + depth + R"(]}
 )";
   return solver_from(text, "gap.yaml");
 }
 
-TEST(SceneSetup, RefusesARegionThatLeavesAGapAtASideWall) {
-  EXPECT_NO_THROW(build("0.033"));  // 11 spacings
-  try {
-    build("0.0324");  // 10.8 spacings: a 2.4 mm gap at x = 0.0324
-    FAIL() << "the gap was not refused";
-  } catch (const IsphError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("gap.yaml:10:7: key 'fluid.regions[0]'"), std::string::npos) << what;
-    EXPECT_NE(what.find("2.4 mm gap at the wall"), std::string::npos) << what;
-  }
+// The fluid columns' x, sorted and without repeats.
+std::vector<double> columns(const IsphSolver<2>& solver) {
+  std::vector<double> x;
+  for (std::size_t i = 0; i < solver.particles().fluid_count; ++i)
+    x.push_back(solver.particles().position[i](0));
+  std::sort(x.begin(), x.end());
+  x.erase(std::unique(x.begin(), x.end(), [](double a, double b) { return b - a < 1e-9; }),
+          x.end());
+  return x;
+}
+
+std::vector<std::string> notes(const IsphSolver<2>& solver) {
+  std::vector<std::string> out;
+  for (const auto& term : solver.active_terms())
+    if (term.rfind("NOTE:", 0) == 0) out.push_back(term);
+  return out;
+}
+
+// A region a whole number of spacings long to within 1e-6 is filled as such, however its
+// spacing is written: 0.1 m at 0.01428571429 m is 7 spacings (6.99999999 by division).
+TEST(SceneSetup, ARegionOfWholeSpacingsToRoundOffIsFilledWhole) {
+  const auto solver = build("0.1", "0", "0.01428571429", "0.04285714287");
+  ASSERT_EQ(columns(solver).size(), 7u);
+  EXPECT_NEAR(columns(solver).back(), 0.1 - 0.5 * 0.01428571429, 1e-9);
+  EXPECT_TRUE(notes(solver).empty()) << notes(solver).front();
+}
+
+// Otherwise the region is filled with whole spacings and the log says by how much it is short;
+// the tank's wall layers stay at its faces, and a region that ends at a wall but not at the
+// other is filled from the wall, so that the shortfall is at its free end.
+TEST(SceneSetup, ARegionOfNoWholeNumberOfSpacingsIsFilledShortAndSaysSo) {
+  const auto spanning = build("0.0324", "0");  // 10.8 spacings of 3 mm
+  ASSERT_EQ(columns(spanning).size(), 10u);
+  ASSERT_EQ(notes(spanning).size(), 1u);
+  const std::string note = notes(spanning).front();
+  EXPECT_NE(note.find("gap.yaml:10:7: key 'fluid.regions[0]'"), std::string::npos) << note;
+  EXPECT_NE(note.find("10.8 particle spacings long along axis 0: filled with 10, 2.4 mm short "
+                      "at its max end"),
+            std::string::npos)
+      << note;
+  double wall_layer = 1.0;  // the nearest boundary particle right of the tank
+  const auto& p = spanning.particles();
+  for (std::size_t i = p.fluid_count; i < p.size(); ++i)
+    if (p.position[i](0) > 0.0324) wall_layer = std::min(wall_layer, p.position[i](0));
+  EXPECT_NEAR(wall_layer, 0.0324 + 0.0015, 1e-12);
+
+  const auto at_wall = build("0.0324", "0.01");  // 7.47 spacings, ending at the right wall
+  ASSERT_EQ(columns(at_wall).size(), 7u);
+  EXPECT_NEAR(columns(at_wall).back(), 0.0324 - 0.0015, 1e-12);
+  EXPECT_NE(notes(at_wall).front().find("short at its min end"), std::string::npos);
 }
 
 // A fixed box (geometry.boxes) is a solid wall for the fluid: boundary particles fill it, and a

@@ -122,6 +122,8 @@ struct IsphSettings {
   double max_speed = std::numeric_limits<double>::infinity();
   Vec<D> domain_lo = Vec<D>::Zero(),
          domain_hi = Vec<D>::Zero();  // a fluid particle outside stops the run
+  // What the setup did that the scene did not say (a region filled short), for the log.
+  std::vector<std::string> setup_notes;
 };
 
 struct IsphStepStats {
