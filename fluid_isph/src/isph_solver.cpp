@@ -161,19 +161,21 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
 }
 
 template <int D>
-double IsphSolver<D>::zone_d50(const Vec<D>& x) const {
-  // The grain size of the nearest zone: a particle just outside a zone's face still has eps < 1
-  // (the porosity is kernel-smoothed), and Eqs. 9-10 need that medium's D50 there (with none,
-  // D50 -> 0 made its resistance infinite and froze the water at every face).
-  double d50 = 0.0, nearest = std::numeric_limits<double>::infinity();
-  for (const auto& z : s_.porous_zones) {
-    const double distance = (x - x.cwiseMax(z.lo).cwiseMin(z.hi)).norm();
+const PorousZone<D>& IsphSolver<D>::nearest_zone(const Vec<D>& x) const {
+  // A particle just outside a zone's face still has eps < 1 (the porosity is ramped and
+  // kernel-smoothed), and Eqs. 9-10 need that medium there (with D50 -> 0 its resistance was
+  // infinite and froze the water at every face).
+  std::size_t best = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t z = 0; z < s_.porous_zones.size(); ++z) {
+    const auto& zone = s_.porous_zones[z];
+    const double distance = (x - x.cwiseMax(zone.lo).cwiseMin(zone.hi)).norm();
     if (distance < nearest) {
       nearest = distance;
-      d50 = z.d50;
+      best = z;
     }
   }
-  return d50;
+  return s_.porous_zones[best];
 }
 
 template <int D>
@@ -606,12 +608,19 @@ void IsphSolver<D>::predict(double dt) {
         const double eps = p_.porosity[i];
         if (!(eps < 1.0)) continue;
         const double cr = inertia_coefficient(eps);
-        // Eqs. 9-10, implicit: the drag of a dense medium is far stiffer than the flow.
-        const double d50 = std::max(zone_d50(p_.position[i]), 1e-12);
-        const double one_minus = 1.0 - eps;
-        const double a = s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus /
-                         (eps * eps * eps * d50 * d50);
-        const double b = s_.resistance.beta_c * one_minus / (eps * eps * eps * d50);
+        // Eqs. 9-10, implicit: the drag of a dense medium is far stiffer than the flow. Across
+        // a zone's face, where the porosity ramps from the zone's to 1, the zone's resistance
+        // in proportion to the solid fraction, (1 - eps) / (1 - eps_zone): a and b are convex
+        // in eps, and evaluated at the ramped eps a face would resist half as much as the
+        // sharp face of the model (the seepage case drained 10-20 % too fast at dx = 5 mm).
+        const PorousZone<D>& zone = nearest_zone(p_.position[i]);
+        const double d50 = std::max(zone.d50, 1e-12);
+        const double eps_law = eps <= zone.porosity ? eps : std::min(zone.porosity, 1.0 - 1e-12);
+        const double share = (1.0 - eps) / (1.0 - eps_law);
+        const double one_minus = 1.0 - eps_law, eps3 = eps_law * eps_law * eps_law;
+        const double a = share * s_.resistance.alpha_c * s_.viscosity * one_minus * one_minus /
+                         (eps3 * d50 * d50);
+        const double b = share * s_.resistance.beta_c * one_minus / (eps3 * d50);
         const double weight = s_.resistance.resistance_over_eps() ? 1.0 / cr : eps / cr;
         predicted_[i] /= 1.0 + dt * weight * (a + b * p_.velocity[i].norm());
       }

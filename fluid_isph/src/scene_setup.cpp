@@ -243,6 +243,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     interaction.porosity_min = in["porosity_min"].as<double>();
     interaction.slab_depth = in["slab_depth"].as<double>();
     interaction.coupling_width = in["coupling_width"].as<double>();
+    interaction.smoothing_ratio = s.smoothing_ratio;
     interaction.initial_relaxation_iterations = in["initial_relaxation_iterations"].as<int>();
     interaction.initial_relaxation_tolerance = in["initial_relaxation_tolerance"].as<double>();
     interaction.alpha_c = s.resistance.alpha_c;

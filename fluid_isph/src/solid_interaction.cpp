@@ -115,14 +115,22 @@ SolidInteraction<D>::SolidInteraction(InteractionSettings settings, const Kernel
       rho_(fluid_density),
       nu_(kinematic_viscosity),
       gravity_(std::move(gravity)),
-      coupling_kernel_(kernel.type(), kernel.h() * settings.coupling_width),
       stable_dt_(std::numeric_limits<double>::infinity()) {}
 
 template <int D>
 void SolidInteraction<D>::set_solids(SolidSample<D> solids) {
   solids_ = std::move(solids);
+  porosity_h_.resize(solids_.size());
+  double widest = kernel_.h();
+  for (std::size_t k = 0; k < solids_.size(); ++k) {
+    porosity_h_[k] = std::max(kernel_.h(), s_.smoothing_ratio * solids_.diameter[k]);
+    widest = std::max(widest, porosity_h_[k]);
+  }
+  const double support_per_h = kernel_.support() / kernel_.h();
+  porosity_support_ = support_per_h * widest;
+  coupling_support_ = support_per_h * widest * s_.coupling_width;
   if (solids_.size() > 0)
-    solid_grid_.build(solids_.position, std::max(kernel_.support(), coupling_kernel_.support()));
+    solid_grid_.build(solids_.position, std::max(porosity_support_, coupling_support_));
 }
 
 template <int D>
@@ -143,7 +151,7 @@ typename SolidInteraction<D>::Fraction SolidInteraction<D>::solid_fraction(
   Fraction out{std::vector<double>(particles.size(), 0.0),
                std::vector<double>(particles.size(), 0.0)};
   if (solids_.size() == 0) return out;
-  const double support2 = kernel_.support() * kernel_.support();
+  const double support_per_h = kernel_.support() / kernel_.h();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < particles.fluid_count; ++i) {
     const Vec<D> xi = particles.position[i];
@@ -152,12 +160,13 @@ typename SolidInteraction<D>::Fraction SolidInteraction<D>::solid_fraction(
       const std::size_t k = static_cast<std::size_t>(kk);
       const Vec<D> r = xi - solids_.position[k];
       const double r2 = r.squaredNorm();
-      if (r2 >= support2) return;
+      const double h = porosity_h_[k];
+      if (r2 >= support_per_h * support_per_h * h * h) return;
       const double dist = std::sqrt(r2);
       const double v = porosity_volume(k);
-      sum += v * kernel_.w(dist);
+      sum += v * kernel_.w_at(dist, h);
       // d/dt W(x_i - x_k(t)) = -grad W . v_k
-      if (dist > 0) rate -= v * kernel_.dw_dr(dist) / dist * r.dot(solids_.velocity[k]);
+      if (dist > 0) rate -= v * kernel_.dw_dr_at(dist, h) / dist * r.dot(solids_.velocity[k]);
     });
     // Eq. 22: the integral of W over the support inside the tank.
     const double inside = std::max(1.0 - boundary_share[i], 0.25);
@@ -172,10 +181,10 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
                                                const std::vector<double>& volume,
                                                const CellGrid<D>& fluid_grid,
                                                std::vector<Vec<D>>& fluid_force) const {
-  const Kernel<D>& kernel = coupling_kernel_;
-  const bool widened = s_.coupling_width != 1.0;
-  if (widened) coupling_grid_.build(particles.position, kernel.support());
+  const bool widened = coupling_support_ > kernel_.support() * (1.0 + 1e-12);
+  if (widened) coupling_grid_.build(particles.position, coupling_support_);
   const CellGrid<D>& grid = widened ? coupling_grid_ : fluid_grid;
+  const double support_per_h = kernel_.support() / kernel_.h();
   const std::size_t ns = solids_.size();
   SolidExchange<D> out;
   out.force.assign(ns, Vec<D>::Zero());
@@ -184,12 +193,13 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
   out.wetted_fraction.assign(ns, 0.0);
   out.fluid_velocity.assign(ns, Vec<D>::Zero());
   std::vector<double> shepard(ns, 0.0), drag_factors(ns, 0.0);
-  const double support2 = kernel.support() * kernel.support();
   const double mu = rho_ * nu_;
   double solid_rate = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : solid_rate)
   for (std::size_t k = 0; k < ns; ++k) {
     const Vec<D> xk = solids_.position[k];
+    const double h = coupling_h(k);
+    const double support2 = support_per_h * support_per_h * h * h;
     double fluid_sum = 0.0, boundary_sum = 0.0, eps_sum = 0.0, p_sum = 0.0;
     Vec<D> v_sum = Vec<D>::Zero();
     Vec<D> grad_sum = Vec<D>::Zero();
@@ -200,7 +210,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
       const Vec<D> r = xk - particles.position[j];
       const double r2 = r.squaredNorm();
       if (r2 >= support2) return;
-      const double w = volume[j] * kernel.w(std::sqrt(r2));
+      const double w = volume[j] * kernel_.w_at(std::sqrt(r2), h);
       if (particles.is_fluid(j)) {
         fluid_sum += w;
         p_sum += w * particles.pressure[j];
@@ -245,7 +255,7 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
         const Vec<D> r = xk - particles.position[j];
         const double dist = r.norm();
         if (dist * dist >= support2 || dist == 0.0) return;
-        const Vec<D> gw = kernel.dw_dr(dist) / dist * r;  // grad_k W_kj
+        const Vec<D> gw = kernel_.dw_dr_at(dist, h) / dist * r;  // grad_k W_kj
         grad_sum += volume[j] * (particles.pressure[j] - p_k) * gw;
         moment -= volume[j] * gw * r.transpose();
       });
@@ -267,9 +277,10 @@ SolidExchange<D> SolidInteraction<D>::exchange(const FluidParticles<D>& particle
     solid_grid_.for_each_near(xj, [&](int kk) {
       const std::size_t k = static_cast<std::size_t>(kk);
       if (shepard[k] <= 0.0) return;
+      const double h = coupling_h(k);
       const double r2 = (xj - solids_.position[k]).squaredNorm();
-      if (r2 >= support2) return;
-      const double weight = volume[j] * kernel.w(std::sqrt(r2)) / shepard[k];
+      if (r2 >= support_per_h * support_per_h * h * h) return;
+      const double weight = volume[j] * kernel_.w_at(std::sqrt(r2), h) / shepard[k];
       f -= weight * reacted[k] / force_depth(k);
       // The fluid around a bead relaxes towards it together: a uniform change dv of the fluid
       // velocity changes the force on j by K_k w_kj dv, so the rate is sum_k K_k w_kj / m_j.

@@ -235,7 +235,7 @@ class IsphSolver {
   void correct(double dt);
   void keep_out_of_walls(double dt);  // dt: the step just taken
   void check_state() const;
-  double zone_d50(const Vec<D>& x) const;
+  const PorousZone<D>& nearest_zone(const Vec<D>& x) const;
   Vec<D> wall_velocity(int wall) const;
   bool walls_move() const;
 

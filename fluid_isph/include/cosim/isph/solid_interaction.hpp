@@ -91,9 +91,15 @@ struct InteractionSettings {
   double slab_depth = 0.0;                // 2D: m; 0 uses each bead's diameter
   double alpha_c = 200.0, beta_c = 1.1;   // Akbari's constants for the akbari law
   // Smoothing length of the kernel that interpolates the fluid at a solid and spreads its
-  // reaction, over the fluid's: above 1 a bead's own reaction is spread over more fluid and
-  // averaged out of the velocity it reads (the self-induced velocity, docs/coupling.md).
+  // reaction, over the bead's porosity kernel: above 1 a bead's own reaction is spread over more
+  // fluid and averaged out of the velocity it reads (the self-induced velocity,
+  // docs/coupling.md).
   double coupling_width = 1.0;
+  // Each bead's porosity kernel has the smoothing length the fluid would have at a spacing of
+  // the larger of dx and the bead's diameter: h_k = max(h, (h / dx) d_k). A bead wider than the
+  // fluid's spacing is then still smoothed over a few of its diameters, as the unresolved model
+  // assumes, and a refined fluid keeps the coupling's kernel in metres (docs/coupling.md).
+  double smoothing_ratio = 1.3;  // h / dx of the fluid
   // The start's relaxation of the fluid around the solids (IsphSolver::relax_initial_state)
   // stops after this many iterations, or once the largest |rho / (eps rho0) - 1| is below the
   // tolerance and the mean below a tenth of it.
@@ -135,6 +141,9 @@ class SolidInteraction {
 
   // Solid volume (m^3, per unit depth in 2D) each sphere contributes to the porosity sums.
   double porosity_volume(std::size_t k) const;
+  // m: the smoothing length of bead k's porosity kernel, and of its coupling kernel.
+  double porosity_h(std::size_t k) const { return porosity_h_[k]; }
+  double coupling_h(std::size_t k) const { return s_.coupling_width * porosity_h_[k]; }
   // Depth (m) of the slab a 2D bead stands for: the fluid receives force / depth; 1 in 3D.
   double force_depth(std::size_t k) const;
 
@@ -165,8 +174,10 @@ class SolidInteraction {
   Kernel<D> kernel_;
   double rho_, nu_;
   Vec<D> gravity_;
-  Kernel<D> coupling_kernel_;  // the fluid's, widened by coupling_width
   SolidSample<D> solids_;
+  std::vector<double> porosity_h_;  // m, per solid
+  double porosity_support_ = 0.0;   // m, the largest porosity kernel's
+  double coupling_support_ = 0.0;   // m, the largest coupling kernel's
   CellGrid<D> solid_grid_;
   mutable CellGrid<D> coupling_grid_;  // all SPH particles, cells of the coupling support
   mutable double stable_dt_;
