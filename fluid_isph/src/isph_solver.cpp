@@ -152,11 +152,6 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
                                            : ", per step of the flow's own time scale)"));
   if (s_.adaptive_smoothing) terms.push_back("smoothing length following the particle volume");
   terms.insert(terms.end(), s_.setup_notes.begin(), s_.setup_notes.end());
-  if (s_.half_layer_surface_pressure && !s_.corrected_gradient)
-    terms.push_back(
-        "WARNING: fluid.surface_pressure: half_layer with the symmetric gradient (Eq. 14), which "
-        "turns the surface's constant pressure into a push on surface particles; name "
-        "pressure_gradient: corrected with it");
   return terms;
 }
 
@@ -1182,6 +1177,20 @@ double IsphSolver<D>::stable_dt() const {
   const double g = s_.gravity.norm();
   if (g > 0) dt = std::min(dt, 0.25 * std::sqrt(h / g));
   if (interaction_) dt = std::min(dt, interaction_->stable_dt());
+  if (!s_.corrected_gradient && g > 0) {
+    // Eq. 14 sums p_i + p_j: on particle disorder its zero-order error 2 p grad C acts like a
+    // spring of stiffness 2 p / (rho h^2), whose explicit step is stable below about h / sqrt(2
+    // p / rho): a limit of deep water at fine resolution. With the hydrostatic p = rho g H of
+    // the water's depth H (the largest pressure of a step swings with the step itself): the
+    // momentum balance at dx = 0.75 mm blew up at CFL steps of 0.39 ms and runs at 0.36 ms.
+    double top = -std::numeric_limits<double>::infinity(), bottom = -top;
+    for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+      const double height = -s_.gravity.dot(p_.position[i]) / g;
+      top = std::max(top, height);
+      bottom = std::min(bottom, height);
+    }
+    if (top > bottom) dt = std::min(dt, 0.4 * h / std::sqrt(2.0 * g * (top - bottom)));
+  }
   return dt;
 }
 

@@ -122,8 +122,9 @@ scene::Key fluid_section_schema() {
           .fallback("half_layer")
           .meaning("Dirichlet value of the free-surface particles: rho0 |g| dx / 2, the weight "
                    "of the half spacing of water above a surface particle's centre, or zero "
-                   "(the symmetric gradient takes zero: Eq. 14 turns the constant into a push "
-                   "at the surface)"));
+                   "(the whole field dx / 2 of water too low; under Eq. 14 the half layer's "
+                   "push at the surface also holds up the surface particles, which p = 0 "
+                   "leaves short of support: still water compresses, docs/fluid.md)"));
   keys.push_back(Key::boolean("viscosity")
                      .fallback("true")
                      .meaning("compute the viscous term (Eq. 15) with kinematic_viscosity"));

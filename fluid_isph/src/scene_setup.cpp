@@ -250,10 +250,6 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     interaction.beta_c = s.resistance.beta_c;
     s.interaction = interaction;
   }
-  // The half layer's constant surface pressure is a push at the surface under Eq. 14 (the
-  // solver warns when a scene names both): the symmetric gradient takes p = 0 there.
-  if (!s.corrected_gradient && !scene.names("fluid.surface_pressure"))
-    s.half_layer_surface_pressure = false;
   auto zone_eps = [&](const Vec<D>& x) { return zones.at(x); };
 
   // The solid boxes inside the tank: the gate first (wall 0), then the fixed `boxes`; for the
