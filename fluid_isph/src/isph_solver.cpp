@@ -78,6 +78,18 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
     });
   }
   if (s_.corrected_gradient) faces_ = wall_faces<D>(p_, s_.tank_lo, s_.tank_hi, s_.spacing);
+  // The neighbours of a particle of the full lattice, within the kernel's support.
+  const long reach = static_cast<long>(std::ceil(kernel_.support() / s_.spacing));
+  for (long k = 0; k < std::lround(std::pow(2 * reach + 1, D)); ++k) {
+    long rest = k;
+    double r2 = 0.0;
+    for (int a = 0; a < D; ++a) {
+      const double offset = static_cast<double>(rest % (2 * reach + 1) - reach) * s_.spacing;
+      r2 += offset * offset;
+      rest /= 2 * reach + 1;
+    }
+    if (r2 > 0.0 && r2 < kernel_.support() * kernel_.support()) ++lattice_neighbours_;
+  }
   update_porosity();
 }
 
@@ -487,7 +499,14 @@ void IsphSolver<D>::update_density_and_surface() {
     // truncated, the smallest eigenvalue of its moment matrix below 0.75 (about 0.48 in a flat
     // surface's top row, 0.9 in the row below, 0.85-0.97 inside a jittered lattice; Marrone et
     // al. 2010 use the same bound).
-    if (at_surface) at_surface = smallest_moment_eigenvalue(i) < 0.75;
+    // And a particle whose kernel is nearly empty is surface however dense: a clump of a few
+    // particles squeezed together in a splash read as interior, and its pressure went to 1 MPa.
+    const std::size_t neighbours = nbrs_.end(i) - nbrs_.begin(i);
+    if (at_surface) {
+      at_surface = smallest_moment_eigenvalue(i) < 0.75;
+    } else if (neighbours < lattice_neighbours_ / 2) {
+      at_surface = smallest_moment_eigenvalue(i) < 0.2;
+    }
     p_.free_surface[i] = at_surface;
     // The SPH sums weight each neighbour by its volume m / rho. Inside, the kernel density keeps
     // the volumes tiling space even where masses meet a different porosity (a clear-water

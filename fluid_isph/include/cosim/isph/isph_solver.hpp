@@ -271,6 +271,7 @@ class IsphSolver {
   std::vector<Vec<D>> from_walls_, from_moving_walls_;
   std::vector<WallFace<D>> faces_;       // the wetted wall faces (corrected gradient)
   std::vector<double> boundary_weight_;  // kernel weight of the fluid that reaches each particle
+  std::size_t lattice_neighbours_ = 0;   // a full lattice's neighbours of a particle
   void sum_wall_forces();
 };
 
