@@ -18,7 +18,6 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.003
-  shifting: 0.5
   regions:
     - {min: [0, 0, 0], max: [0.06, 0.099, 0.09]}
   interaction: {drag: blended, buoyancy: pressure_gradient}

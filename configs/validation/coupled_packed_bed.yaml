@@ -16,18 +16,9 @@ fluid:
   executable: isph
   kinematic_viscosity: 1.0e-4
   particle_spacing: 0.0027
-  # The fluid in the bed is thinned to eps of the lattice: its smoothing length follows its
-  # volume, the gradient is exact for linear fields, and the walls take the fluid's pressure
-  # through the Neumann condition (docs/fluid.md). With the defaults the interior gradient is
-  # +35 %.
-  adaptive_smoothing: true
-  pressure_gradient: corrected
-  wall_pressure: extrapolated
   regions:
     - {min: [0, 0], max: [0.0324, 0.108]}
-  # The bed holds its liquid for the whole run (it moves 2 mm): started at the default 5 %
-  # largest density error the interior reads +10 % and its liquid passes 11 % too fast.
-  interaction: {drag: ergun_wen_yu, buoyancy: none, initial_relaxation_tolerance: 0.01}
+  interaction: {drag: ergun_wen_yu, buoyancy: none}
 solid:
   executable: dem
   fill:

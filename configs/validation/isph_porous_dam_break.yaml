@@ -14,9 +14,6 @@
 # and the late profiles are 0.023-0.027 m off (validation.fluid.PorousDamBreak.Akbari*).
 dimension: 2
 gravity: [0, -9.81]
-# dt = 1 ms (session 11; 2 ms until then; with Akbari's constants 1.21 % of volume at 2 ms against
-# 0.67 % at 1 ms); at 0.5 ms the tail water's sloshing is chaotic (docs/validation.md). With the
-# keys below: profiles 0.019 / 0.014 / 0.014 / 0.011 / 0.010 m, volume within 0.47 %.
 time: {end: 1.95, dt: 1.0e-3}
 geometry:
   tank: {min: [0, 0], max: [0.89, 0.58]}
@@ -24,15 +21,6 @@ fluid:
   executable: isph
   particle_spacing: 0.01
   resistance: {form: volume_averaged, alpha_c: 500, beta_c: 2.117}
-  # A clear-water particle entering the dam needs 1 / eps of its volume: its kernel follows
-  # it. Without, the run blows up at the dam's face at dt = 1 ms (t = 1.77 s) and 0.5 ms
-  # (0.075 s) (docs/validation.md).
-  adaptive_smoothing: true
-  # The dam's faces: eps goes from 1 to 0.49 over about 50 mm at this spacing (0.5 < eps < 0.97;
-  # 27 mm with one pass, 26 mm at dx = 5 mm), a few stones D50 wide as the rock's face is rough.
-  # With one pass the water rushing into the upstream face at t = 0.1 s compresses by 0.64 %
-  # (0.47 % with three; the profiles move by at most 2 mm: docs/validation.md).
-  porosity_smoothing: 3
   regions:
     - {min: [0, 0], max: [0.29, 0.35]}
     - {min: [0.29, 0], max: [0.89, 0.025]}

@@ -8,9 +8,7 @@
 # validation.fluid.PorousSeepage: the surface's fall over 0.3 s within 10 % of that ODE, and
 # the volume (the mean interior density error) within 0.5 % at every step. In the layer the
 # water's particles are twice as far apart as in the clear water (m / (eps rho)), which the
-# adaptive smoothing length follows, and stretched along the flow, which the shifting evens
-# out: without one of them the volume error reaches 0.75-0.81 %, without both 1.68 %, with
-# sharp zone faces (fluid.porous_face_width: 0) 0.94 % (docs/validation.md).
+# default adaptive smoothing length follows (docs/fluid.md).
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.3, dt: 1.0e-3}
@@ -19,8 +17,6 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.005
-  adaptive_smoothing: true
-  shifting: 0.3
   regions:
     - {min: [0, 0.3], max: [0.1, 0.6]}
   porous_zones:

@@ -13,8 +13,6 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.005
-  adaptive_smoothing: true
-  shifting: 0.3
   regions:
     - {min: [0, 0, 0.3], max: [0.05, 0.05, 0.6]}
   porous_zones:

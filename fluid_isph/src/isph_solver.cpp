@@ -58,7 +58,8 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
       ppe_(s_.solver, s_.solver_tolerance, s_.solver_max_iterations, s_.solver_reuses_hierarchy),
       zones_(s_.porous_zones, s_.tank_lo, s_.tank_hi, s_.porous_face_width) {
   if (s_.interaction)
-    interaction_.emplace(*s_.interaction, kernel_, s_.density, s_.viscosity, s_.gravity);
+    interaction_.emplace(*s_.interaction, kernel_, s_.density, s_.viscosity, s_.gravity,
+                         s_.tank_lo, s_.tank_hi);
   eddy_viscosity_.assign(p_.size(), 0.0);
   // Each dummy mirrors the pressure of its nearest wall particle (the geometry is rigid, so the
   // pairing is fixed).
@@ -282,17 +283,7 @@ void IsphSolver<D>::update_porosity() {
   }
   const bool solids = solids_present();
   if (solids) {
-    // The part of each kernel outside the tank: the boundary lattice's share (volume dx^D).
-    std::vector<double> outside(n, 0.0);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < p_.fluid_count; ++i) {
-      double share = 0.0;
-      for (std::size_t k = nbrs_.begin(i); k < nbrs_.end(i); ++k) {
-        if (!p_.is_fluid(nbrs_.neighbour(k))) share += nbrs_.w[k];
-      }
-      outside[i] = share * s_.lattice_volume;
-    }
-    const auto fraction = interaction_->solid_fraction(p_, outside);
+    const auto fraction = interaction_->solid_fraction(p_);
     const double eps_min = interaction_->settings().porosity_min;
     porosity_rate_.assign(n, 0.0);
     for (std::size_t i = 0; i < p_.fluid_count; ++i) {

@@ -100,29 +100,17 @@ std::vector<std::size_t> dithered(const std::vector<Vec<D>>& points,
 template <int D>
 std::vector<double> fraction_kept(const IsphSettings<D>& s, const Kernel<D>& kernel,
                                   const std::vector<Vec<D>>& candidates,
-                                  const std::vector<Vec<D>>& boundary,
                                   const SolidSample<D>& solids) {
   std::vector<double> keep(candidates.size(), 1.0);
   if (!s.interaction || solids.size() == 0 || candidates.empty()) return keep;
-  SolidInteraction<D> interaction(*s.interaction, kernel, s.density, s.viscosity, s.gravity);
+  SolidInteraction<D> interaction(*s.interaction, kernel, s.density, s.viscosity, s.gravity,
+                                  s.tank_lo, s.tank_hi);
   interaction.set_solids(solids);
   FluidParticles<D> points;
   for (std::size_t c = 0; c < candidates.size(); ++c)
     points.add(c, candidates[c], Vec<D>::Zero(), 0.0);
   points.fluid_count = points.size();
-  std::vector<double> outside(candidates.size(), 0.0);
-  if (!boundary.empty()) {
-    CellGrid<D> grid;
-    grid.build(boundary, kernel.support());
-    const double support2 = kernel.support() * kernel.support();
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      grid.for_each_near(candidates[c], [&](int b) {
-        const double r2 = (candidates[c] - boundary[static_cast<std::size_t>(b)]).squaredNorm();
-        if (r2 < support2) outside[c] += s.lattice_volume * kernel.w(std::sqrt(r2));
-      });
-    }
-  }
-  const auto fraction = interaction.solid_fraction(points, outside);
+  const auto fraction = interaction.solid_fraction(points);
   for (std::size_t c = 0; c < candidates.size(); ++c)
     keep[c] = std::clamp(1.0 - fraction.value[c], s.interaction->porosity_min, 1.0);
   return keep;
@@ -369,9 +357,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
       candidate_velocity.push_back(velocity);
     }
   }
-  std::vector<Vec<D>> boundary_x;
-  for (const auto& b : boundary) boundary_x.push_back(b.x);
-  const std::vector<double> keep = fraction_kept<D>(s, kernel, candidates, boundary_x, solids);
+  const std::vector<double> keep = fraction_kept<D>(s, kernel, candidates, solids);
 
   // Where solids take up room, the lattice is thinned to the fraction eps of its points by
   // error diffusion (the solver then relaxes the particles), so that every

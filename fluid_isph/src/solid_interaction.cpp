@@ -109,13 +109,63 @@ double terminal_speed(DragLaw law, double porosity, double diameter, double soli
 template <int D>
 SolidInteraction<D>::SolidInteraction(InteractionSettings settings, const Kernel<D>& kernel,
                                       double fluid_density, double kinematic_viscosity,
-                                      Vec<D> gravity)
+                                      Vec<D> gravity, Vec<D> tank_lo, Vec<D> tank_hi)
     : s_(settings),
       kernel_(kernel),
       rho_(fluid_density),
       nu_(kinematic_viscosity),
       gravity_(std::move(gravity)),
-      stable_dt_(std::numeric_limits<double>::infinity()) {}
+      tank_lo_(std::move(tank_lo)),
+      tank_hi_(std::move(tank_hi)),
+      stable_dt_(std::numeric_limits<double>::infinity()) {
+  // The kernel's marginal along one axis, integrated from the far edge of its support: the
+  // share of W beyond a plane, by the midpoint rule on a grid of h / 40 over the support.
+  const Kernel<D> unit(kernel.type(), 1.0);
+  const double reach = unit.support();
+  const int cells = static_cast<int>(std::lround(40 * reach));
+  const double step = reach / cells;
+  std::vector<double> marginal(static_cast<std::size_t>(cells), 0.0);
+  for (int a = 0; a < cells; ++a) {
+    const double x = (a + 0.5) * step;
+    double sum = 0.0;
+    if constexpr (D == 2) {
+      for (int b = -cells; b < cells; ++b) sum += unit.w(std::hypot(x, (b + 0.5) * step)) * step;
+    } else {
+      for (int b = -cells; b < cells; ++b)
+        for (int c = -cells; c < cells; ++c)
+          sum += unit.w(std::sqrt(x * x + std::pow((b + 0.5) * step, 2) +
+                                  std::pow((c + 0.5) * step, 2))) *
+                 step * step;
+    }
+    marginal[static_cast<std::size_t>(a)] = sum * step;
+  }
+  beyond_step_ = step;
+  beyond_.assign(static_cast<std::size_t>(cells) + 1, 0.0);
+  for (int a = cells - 1; a >= 0; --a)
+    beyond_[static_cast<std::size_t>(a)] =
+        beyond_[static_cast<std::size_t>(a) + 1] + marginal[static_cast<std::size_t>(a)];
+}
+
+template <int D>
+double SolidInteraction<D>::beyond(double s) const {
+  if (s <= 0.0) return beyond_.front();
+  const double at = s / beyond_step_;
+  const auto a = static_cast<std::size_t>(at);
+  if (a + 1 >= beyond_.size()) return 0.0;
+  const double f = at - static_cast<double>(a);
+  return (1.0 - f) * beyond_[a] + f * beyond_[a + 1];
+}
+
+template <int D>
+double SolidInteraction<D>::inside_fraction(const Vec<D>& x, double h) const {
+  // Beyond each tank wall, and beyond two at once near an edge as the product of the two (exact
+  // for a kernel that factorizes, within a few per cent of a corner's share for the radial
+  // ones).
+  double inside = 1.0;
+  for (int a = 0; a < D; ++a)
+    inside *= 1.0 - beyond((x(a) - tank_lo_(a)) / h) - beyond((tank_hi_(a) - x(a)) / h);
+  return std::max(inside, 0.25);
+}
 
 template <int D>
 void SolidInteraction<D>::set_solids(SolidSample<D> solids) {
@@ -147,7 +197,7 @@ double SolidInteraction<D>::porosity_volume(std::size_t k) const {
 
 template <int D>
 typename SolidInteraction<D>::Fraction SolidInteraction<D>::solid_fraction(
-    const FluidParticles<D>& particles, const std::vector<double>& boundary_share) const {
+    const FluidParticles<D>& particles) const {
   Fraction out{std::vector<double>(particles.size(), 0.0),
                std::vector<double>(particles.size(), 0.0)};
   if (solids_.size() == 0) return out;
@@ -163,15 +213,14 @@ typename SolidInteraction<D>::Fraction SolidInteraction<D>::solid_fraction(
       const double h = porosity_h_[k];
       if (r2 >= support_per_h * support_per_h * h * h) return;
       const double dist = std::sqrt(r2);
-      const double v = porosity_volume(k);
+      // Eq. 22: the kernel over its part inside the tank at the particle
+      const double v = porosity_volume(k) / inside_fraction(xi, h);
       sum += v * kernel_.w_at(dist, h);
       // d/dt W(x_i - x_k(t)) = -grad W . v_k
       if (dist > 0) rate -= v * kernel_.dw_dr_at(dist, h) / dist * r.dot(solids_.velocity[k]);
     });
-    // Eq. 22: the integral of W over the support inside the tank.
-    const double inside = std::max(1.0 - boundary_share[i], 0.25);
-    out.value[i] = sum / inside;  // Eq. 21: 1 - eps
-    out.rate[i] = rate / inside;
+    out.value[i] = sum;  // Eq. 21: 1 - eps
+    out.rate[i] = rate;
   }
   return out;
 }

@@ -1,9 +1,5 @@
 # Hard case: a jet of 40 beads thrown into still water at 1.5 m/s, 45 degrees down: a large
 # relative velocity at the beads and porosity jumping from 1 to dense where they arrive.
-# Since session 12 it names, as the bead cloud does, travelled shifting (A = 2), a relaxation time
-# of 5 ms and the conservative momentum exchange: at this dt = 1e-4 s the default relaxation
-# (alpha = 0.2 per step, a relaxation time of 0.5 ms) and per-step shifting put energy into the
-# water (docs/validation.md).
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.15, dt: 1.0e-4}
@@ -12,12 +8,9 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.003
-  shifting: 2.0
-  shifting_distance: travelled
-  relaxation_time: 0.005
   regions:
     - {min: [0, 0], max: [0.15, 0.045]}
-  interaction: {drag: blended, buoyancy: pressure_gradient, momentum: conservative}
+  interaction: {drag: blended, buoyancy: pressure_gradient}
 solid:
   executable: dem
   fill:

@@ -8,7 +8,6 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.0033
-  shifting: 0.5
   regions:
     - {min: [0, 0], max: [0.0594, 0.0495]}
   interaction: {drag: blended, buoyancy: pressure_gradient}

@@ -1,8 +1,7 @@
 # Hard case: a dense bed of beads resting on the floor under still water: nothing may drift or
 # creep. The test first lets the DEM alone settle the poured beads (0.3 s), then couples them
 # with the water for 1.2 s: the first 0.2 s let the water take its share of the bed's load, the
-# drift is measured over the last second. Adaptive smoothing: in the bed a fluid particle's
-# volume is 1 / eps times the lattice's, and with one h its kernel density cannot reach eps rho0.
+# drift is measured over the last second.
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 1.2, dt: 1.0e-3}
@@ -11,8 +10,6 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.003
-  shifting: 0.5
-  adaptive_smoothing: true
   regions:
     - {min: [0, 0], max: [0.033, 0.05]}
   interaction: {drag: blended, buoyancy: pressure_gradient}

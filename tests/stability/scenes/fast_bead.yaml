@@ -1,10 +1,6 @@
 # Hard case: a single bead shot down through clear water at 2 m/s (about 10 times its terminal
 # speed): porosity near 1 around it, the drag law at eps -> 1 and a large relative velocity.
 # The bead must slow down towards its terminal speed without the fluid blowing up.
-# Since session 12 it names, as the bead cloud does, travelled shifting (A = 2), a relaxation time
-# of 5 ms and the conservative momentum exchange: at this dt = 1e-4 s the default relaxation
-# (alpha = 0.2 per step, a relaxation time of 0.5 ms) and per-step shifting put energy into the
-# water (docs/validation.md).
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.1, dt: 1.0e-4}
@@ -13,12 +9,9 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.003
-  shifting: 2.0
-  shifting_distance: travelled
-  relaxation_time: 0.005
   regions:
     - {min: [0, 0], max: [0.06, 0.12]}
-  interaction: {drag: blended, buoyancy: pressure_gradient, momentum: conservative}
+  interaction: {drag: blended, buoyancy: pressure_gradient}
 solid:
   executable: dem
   particles:

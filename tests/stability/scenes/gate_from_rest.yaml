@@ -1,7 +1,5 @@
 # Hard case: the water column of the glass-bead dam break without beads, behind a gate that
-# starts at 0.68 m/s from rest at t = 0 (an impulsive start: the wall velocity jumps). With
-# particle shifting, as in the main job: without it, a particle of the surge 3 cm past the gate
-# is shot out at 34 m/s at t = 0.16 s and the run stops on fluid.max_speed.
+# starts at 0.68 m/s from rest at t = 0 (an impulsive start: the wall velocity jumps).
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.3, dt: 1.0e-4}
@@ -11,6 +9,5 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: 0.003
-  shifting: 0.5
   regions:
     - {min: [0, 0], max: [0.06, 0.09]}

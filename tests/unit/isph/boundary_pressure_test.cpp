@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "solver_from_text.hpp"
@@ -28,10 +29,9 @@ fluid:
   return solver_from(text, "column.yaml");
 }
 
+// The defaults: the corrected gradient, the Neumann walls and the half-layer surface.
 TEST(BoundaryPressure, NeumannWallsAndHalfLayerSurfaceGiveTheHydrostaticFieldAtOnce) {
-  auto solver = still_column(
-      "  pressure_gradient: corrected\n  wall_pressure: extrapolated\n  surface_pressure: "
-      "half_layer");
+  auto solver = still_column("");
   solver.step(2e-3);
   const auto& p = solver.particles();
   const double rho_g = 1000.0 * 9.81, depth = 0.1, dx = 0.005;
@@ -50,8 +50,8 @@ TEST(BoundaryPressure, NeumannWallsAndHalfLayerSurfaceGiveTheHydrostaticFieldAtO
     }
   }
   // What is left is the relaxation term of Eq. 20 reading the kernel deficit of the second row
-  // below the surface (3.7 Pa, 1.3 mm/s). The defaults (wall particles in the PPE, p = 0 at the
-  // surface, Eq. 14) are 11 % low at the floor and let the top row fall at 12 mm/s.
+  // below the surface (3.7 Pa, 1.3 mm/s). Asai's conditions (wall particles in the PPE, p = 0 at
+  // the surface, Eq. 14) are 11 % low at the floor and let the top row fall at 12 mm/s.
   EXPECT_LT(worst_fluid, 5e-3 * rho_g * depth);
   EXPECT_LT(worst_wall, 5e-3 * rho_g * depth);
   EXPECT_LT(fastest, 2.5e-3);  // m/s after one 2 ms step
@@ -60,10 +60,8 @@ TEST(BoundaryPressure, NeumannWallsAndHalfLayerSurfaceGiveTheHydrostaticFieldAtO
 // The surface particles' Dirichlet value is the weight of the half spacing above them; with
 // p = 0 instead the whole field sits rho g dx / 2 lower.
 TEST(BoundaryPressure, HalfLayerSurfaceLiftsTheFieldByHalfASpacing) {
-  auto half = still_column(
-      "  pressure_gradient: corrected\n  wall_pressure: extrapolated\n  surface_pressure: "
-      "half_layer");
-  auto zero = still_column("  pressure_gradient: corrected\n  wall_pressure: extrapolated");
+  auto half = still_column("");
+  auto zero = still_column("  surface_pressure: zero");
   half.step(2e-3);
   zero.step(2e-3);
   const double offset = 0.5 * 1000.0 * 9.81 * 0.005;
@@ -73,18 +71,26 @@ TEST(BoundaryPressure, HalfLayerSurfaceLiftsTheFieldByHalfASpacing) {
   }
 }
 
-// The half layer belongs with the corrected gradient: with Eq. 14 the log warns.
-TEST(BoundaryPressure, HalfLayerWithTheSymmetricGradientIsAWarning) {
-  auto count_warnings = [](const IsphSolver<2>& solver) {
-    int n = 0;
-    for (const auto& term : solver.active_terms())
-      n += term.find("WARNING: fluid.surface_pressure: half_layer") != std::string::npos;
-    return n;
+// Under Eq. 14 the half layer's constant becomes a push on the surface particles, 2 p_s sum_j V_j
+// grad W_ij where their kernel is truncated, and that push is what holds them up: with p = 0
+// they lack support, and the still column compresses (the relaxation holds it at a larger
+// density error).
+TEST(BoundaryPressure, HalfLayerHoldsStillWaterUpUnderTheSymmetricGradient) {
+  auto compression = [](const std::string& surface) {
+    auto solver = still_column("  pressure_gradient: symmetric\n" + surface);
+    double worst = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      solver.step(2e-3);
+      worst = std::max(worst, solver.last_stats().density_error_mean);
+    }
+    return worst;
   };
-  EXPECT_EQ(count_warnings(still_column("  surface_pressure: half_layer")), 1);
-  EXPECT_EQ(count_warnings(
-                still_column("  pressure_gradient: corrected\n  surface_pressure: half_layer")),
-            0);
+  const double half = compression(""), zero = compression("  surface_pressure: zero");
+  std::printf("still column under Eq. 14: largest mean density error %.4f %% with the half "
+              "layer, %.4f %% with p = 0 at the surface\n",
+              100 * half, 100 * zero);
+  EXPECT_GT(zero, 0.0);
+  EXPECT_LT(half, 0.5 * zero);
 }
 
 // A porous zone that reaches the walls: a wall particle stands for the fluid beside it, so it

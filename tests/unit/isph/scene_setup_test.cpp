@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -154,9 +155,11 @@ fluid:
   }
 }
 
-// fluid.relaxation_time tau replaces alpha by dt / tau: at dt = 2 ms, tau = 10 ms is alpha =
-// 0.2, and the pressures agree to round-off; at dt = 1 ms it is alpha = 0.1, which differs.
-TEST(SceneSetup, RelaxationTimeIsAlphaTimesTheStep) {
+// fluid.relaxation alpha acts per step of the flow's own time scale, here (still water, so
+// below the CFL limit) the body-force step 0.25 sqrt(h / g): a step dt relaxes by alpha dt over
+// that step, the same as fluid.relaxation_time tau = 0.25 sqrt(h / g) / alpha, whatever dt; the
+// pressures of the two agree to round-off at dt = 2 ms and at 1 ms.
+TEST(SceneSetup, RelaxationIsARateOfTheFlowsOwnStep) {
   auto pressures = [](const std::string& relaxation, double dt) {
     const std::string text = R"(dimension: 2
 gravity: [0, -9.81]
@@ -169,25 +172,25 @@ fluid:
   particle_spacing: 0.005
   )" + relaxation + R"(
   regions:
-    - {min: [0, 0], max: [0.05, 0.05]}
+    - {min: [0, 0], max: [0.05, 0.05], jitter: 0.1}
 )";
     auto solver = solver_from(text, "relax.yaml");
-    for (int k = 0; k < 20; ++k) solver.step(dt);
+    for (int k = 0; k < static_cast<int>(std::lround(0.04 / dt)); ++k) solver.step(dt);
     return solver.particles().pressure;
   };
-  const auto alpha = pressures("relaxation: 0.2", 2e-3);
-  const auto tau = pressures("relaxation_time: 0.01", 2e-3);
-  const auto tau_half_step = pressures("relaxation_time: 0.01", 1e-3);
-  const auto alpha_half_step = pressures("relaxation: 0.2", 1e-3);
-  double same = 0.0, differs = 0.0, scale = 0.0;
-  for (std::size_t i = 0; i < alpha.size(); ++i) {
-    same = std::max(same, std::abs(alpha[i] - tau[i]));
-    differs = std::max(differs, std::abs(tau_half_step[i] - alpha_half_step[i]));
-    scale = std::max(scale, std::abs(alpha[i]));
+  const double flow_step = 0.25 * std::sqrt(1.3 * 0.005 / 9.81);
+  const std::string tau = "relaxation_time: " + std::to_string(flow_step / 0.5);
+  for (const double dt : {2e-3, 1e-3}) {
+    const auto alpha = pressures("relaxation: 0.5", dt);
+    const auto time = pressures(tau, dt);
+    double worst = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < alpha.size(); ++i) {
+      worst = std::max(worst, std::abs(alpha[i] - time[i]));
+      scale = std::max(scale, std::abs(alpha[i]));
+    }
+    ASSERT_GT(scale, 100.0);
+    EXPECT_LT(worst / scale, 1e-6) << "dt = " << dt;
   }
-  ASSERT_GT(scale, 100.0);
-  EXPECT_LT(same / scale, 1e-9);
-  EXPECT_GT(differs / scale, 1e-6);
 }
 
 // A 5 cm water layer in a tank 5 cm wide; `fluid_keys` end the fluid section (from line 11).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -13,6 +14,15 @@ namespace {
 constexpr double kRho = 1000.0, kNu = 1e-6, kMu = kRho * kNu;
 constexpr double kD = 2.7e-3;
 const double kVs = std::numbers::pi * kD * kD * kD / 6.0;
+// A tank far wider than the cases below: no wall truncates their kernels.
+template <int D>
+Vec<D> kFarLo() {
+  return Vec<D>::Constant(-1.0);
+}
+template <int D>
+Vec<D> kFarHi() {
+  return Vec<D>::Constant(1.0);
+}
 
 DragInputs inputs(double eps, double speed) {
   return {eps, kD, kVs, speed, kRho, kMu, 200.0, 1.1};
@@ -103,7 +113,7 @@ TEST(Porosity, UniformBedGivesItsSolidFractionInside) {
   const double dx = kD, s = 1.2 * kD;
   const Kernel<2> kernel(KernelType::WendlandC2, 1.3 * dx);
   SolidInteraction<2> interaction({DragLaw::Akbari, std::nullopt, 0.3, 0.0, 200.0, 1.1}, kernel,
-                                  kRho, kNu, Vec<2>(0, -9.81));
+                                  kRho, kNu, Vec<2>(0, -9.81), kFarLo<2>(), kFarHi<2>());
   SolidSample<2> solids;
   for (int i = 0; i < 40; ++i) {
     for (int j = 0; j < 40; ++j) {
@@ -116,14 +126,63 @@ TEST(Porosity, UniformBedGivesItsSolidFractionInside) {
   }
   interaction.set_solids(solids);
   const auto fluid = fluid_lattice<2>(40, dx, 1.0);
-  const auto fraction =
-      interaction.solid_fraction(fluid, std::vector<double>(fluid.size(), 0.0)).value;
+  const auto fraction = interaction.solid_fraction(fluid).value;
   const double expected = std::numbers::pi * kD * kD / 6.0 / (s * s);
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     const Vec<2> x = fluid.position[i];
     if (x.minCoeff() < 4 * dx || x.maxCoeff() > 36 * dx) continue;
     EXPECT_NEAR(fraction[i], expected, 0.03 * expected) << "particle " << i;
   }
+}
+
+// Eq. 22 beside the walls: each bead's kernel is normalized over its part inside the tank at the
+// fluid particle, so a bed filling the tank reads its solid fraction up to the walls and into
+// the corners, and the tank holds the volume of its beads, however wide their kernels (here
+// 1.3 d against the fluid's 1.3 dx at dx = d / 3).
+TEST(Porosity, ABedFillingTheTankReadsItsSolidFractionUpToTheWalls) {
+  const double dx = kD / 3, width = 24 * kD;
+  const Kernel<2> kernel(KernelType::WendlandC2, 1.3 * dx);
+  SolidInteraction<2> interaction({DragLaw::Akbari, std::nullopt, 0.3, 0.0, 200.0, 1.1}, kernel,
+                                  kRho, kNu, Vec<2>(0, -9.81), Vec<2>::Zero(),
+                                  Vec<2>::Constant(width));
+  SolidSample<2> solids;
+  double solid_volume = 0.0;
+  for (int i = 0; i < 24; ++i) {
+    for (int j = 0; j < 24; ++j) {
+      solids.id.push_back(static_cast<std::uint64_t>(i * 24 + j));
+      solids.position.emplace_back((i + 0.5) * kD, (j + 0.5) * kD);
+      solids.velocity.emplace_back(0.0, 0.0);
+      solids.diameter.push_back(kD);
+      solids.density.push_back(2500.0);
+    }
+  }
+  interaction.set_solids(solids);
+  for (std::size_t k = 0; k < solids.size(); ++k) solid_volume += interaction.porosity_volume(k);
+  const auto fluid = fluid_lattice<2>(72, dx, 1.0);  // the tank's lattice at dx
+  const auto fraction = interaction.solid_fraction(fluid).value;
+  double held = 0.0, corner = 0.0, wall = 0.0, lo = 1.0, hi = 0.0;
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    held += fraction[i] * dx * dx;
+    const Vec<2>& x = fluid.position[i];
+    if (x.maxCoeff() < kD) corner = std::max(corner, fraction[i]);
+    if (x(0) < kD && x(1) > 6 * kD && x(1) < 18 * kD) wall = std::max(wall, fraction[i]);
+    if (x.minCoeff() > 6 * kD && x.maxCoeff() < 18 * kD) {
+      lo = std::min(lo, fraction[i]);
+      hi = std::max(hi, fraction[i]);
+    }
+  }
+  std::printf("bed filling the tank: solid fraction %.4f - %.4f inside, up to %.4f at a wall, "
+              "%.4f in a corner; %.4f of its volume held\n", lo, hi, wall, corner,
+              held / solid_volume);
+  // Touching beads on a square lattice; the kernel sums of discrete beads read a few per cent
+  // off beside a wall, and the corner's share of a radial kernel is near, not equal to, the
+  // product of the two walls' shares.
+  const double interior = std::numbers::pi / 6.0;
+  EXPECT_NEAR(lo, interior, 0.02 * interior);
+  EXPECT_NEAR(hi, interior, 0.02 * interior);
+  EXPECT_NEAR(wall, interior, 0.05 * interior) << "the solid fraction at a wall";
+  EXPECT_NEAR(corner, interior, 0.1 * interior) << "the corner's solid fraction";
+  EXPECT_NEAR(held, solid_volume, 0.02 * solid_volume);
 }
 
 // coupling_width: the coupling kernel's smoothing length over the fluid's (the reaction then
@@ -136,7 +195,7 @@ void check_exchange_balance(double coupling_width = 1.0) {
   const Kernel<D> kernel(KernelType::WendlandC2, 1.3 * dx);
   SolidInteraction<D> interaction(
       {DragLaw::Blended, BuoyancyModel::PressureGradient, 0.3, 0.0, 200.0, 1.1, coupling_width},
-      kernel, kRho, kNu, Vec<D>::UnitY() * -9.81);
+      kernel, kRho, kNu, Vec<D>::UnitY() * -9.81, kFarLo<D>(), kFarHi<D>());
   auto fluid = fluid_lattice<D>(D == 2 ? 30 : 10, dx, 0.6);
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     for (int a = 0; a < D; ++a) {
@@ -214,7 +273,7 @@ TEST(Exchange, WideCouplingKernelReadsAUniformFlowAndSpreadsTheReaction) {
   for (int w = 0; w < 2; ++w) {
     SolidInteraction<2> interaction(
         {DragLaw::ErgunWenYu, std::nullopt, 0.3, 0.0, 200.0, 1.1, w == 0 ? 1.0 : 2.0}, kernel, kRho,
-        kNu, Vec<2>::UnitY() * -9.81);
+        kNu, Vec<2>::UnitY() * -9.81, kFarLo<2>(), kFarHi<2>());
     interaction.set_solids(solid);
     CellGrid<2> grid;
     grid.build(fluid.position, kernel.support());
@@ -255,7 +314,7 @@ TEST(Exchange, BuoyancyBesideAWallIsHydrostatic) {
   bead.density = {2500.0};
   SolidInteraction<2> interaction(
       {std::nullopt, BuoyancyModel::PressureGradient, 0.3, 0.0, 200.0, 1.1}, kernel, kRho, kNu,
-      Vec<2>::UnitY() * -g);
+      Vec<2>::UnitY() * -g, kFarLo<2>(), kFarHi<2>());
   interaction.set_solids(bead);
   CellGrid<2> grid;
   grid.build(fluid.position, kernel.support());

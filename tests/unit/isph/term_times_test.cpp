@@ -66,37 +66,40 @@ void expect_exactly(const std::map<std::string, std::uint64_t>& calls,
   }
 }
 
+// Particle shifting is numerics, part of the default formulation: it runs unless the scene
+// sets it to 0; then a bare fluid evaluates nothing optional.
 TEST(EffectsOnDemand, ABareFluidEvaluatesNoOptionalTerm) {
-  expect_exactly(calls_after_steps("viscosity: false"), {});
+  expect_exactly(calls_after_steps("viscosity: false"), {"particle_shifting"});
+  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0"), {});
 }
 
 TEST(EffectsOnDemand, EachNamedTermRunsAndNoOther) {
-  expect_exactly(calls_after_steps(""), {"viscosity"});
-  expect_exactly(calls_after_steps("viscosity: false\n  smagorinsky: 0.12"),
+  expect_exactly(calls_after_steps("shifting: 0"), {"viscosity"});
+  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0\n  smagorinsky: 0.12"),
                  {"turbulence", "viscosity"});
-  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0.5"), {"particle_shifting"});
-  expect_exactly(calls_after_steps(
-                     "viscosity: false\n  porous_zones:\n    - {min: [0.02, 0], max: [0.04, 0.05], "
-                     "porosity: 0.4, d50: 0.01}"),
+  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0.1"), {"particle_shifting"});
+  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0\n  porous_zones:\n    - "
+                                   "{min: [0.02, 0], max: [0.04, 0.05], porosity: 0.4, d50: 0.01}"),
                  {"porosity", "porous_resistance"});
   expect_exactly(
-      calls_after_steps("viscosity: false",
+      calls_after_steps("viscosity: false\n  shifting: 0",
                         "gate: {min: [0.06, 0], max: [0.075, 0.08], velocity: [0, 0.68]}"),
       {"moving_walls"});
   // The same box fixed (geometry.boxes): boundary particles, but no moving-wall term.
-  expect_exactly(
-      calls_after_steps("viscosity: false", "boxes: [{min: [0.06, 0], max: [0.075, 0.08]}]"), {});
+  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0",
+                                   "boxes: [{min: [0.06, 0], max: [0.075, 0.08]}]"),
+                 {});
 }
 
 TEST(EffectsOnDemand, SolidsBringPorosityAndTheirForces) {
-  expect_exactly(calls_after_steps("viscosity: false\n  interaction: {drag: blended, buoyancy: "
-                                   "archimedes}",
+  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0\n  interaction: {drag: "
+                                   "blended, buoyancy: archimedes}",
                                    "", true),
                  {"porosity", "solid_forces"});
   // Named but without solids to act on: nothing is computed.
-  expect_exactly(
-      calls_after_steps("viscosity: false\n  interaction: {drag: blended, buoyancy: archimedes}"),
-      {});
+  expect_exactly(calls_after_steps("viscosity: false\n  shifting: 0\n  interaction: {drag: "
+                                   "blended, buoyancy: archimedes}"),
+                 {});
 }
 
 }  // namespace

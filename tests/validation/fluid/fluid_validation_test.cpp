@@ -67,7 +67,7 @@ TEST(Ppe, SolversAgree) {
 // Dam break (Martin & Moyce geometry, dx = a/20) to T = t sqrt(2g/a) = 3: no particle leaves
 // the tank, mass is exact (constant particle masses, none lost), and the interior density
 // stays within 0.5 % of its reference at every step (volume conservation). The surge front is
-// compared with the experiment at the three measured points in T = [1, 3] (issue 3: 10 %) with
+// compared with the experiment at the three measured points in T = [1, 3] (10 %) with
 // the time origin of the experiment moved by the finite release of its column, dT = 0.175
 // (the correction Lethe's Martin & Moyce benchmark applies, not fitted to this code); the raw
 // error, without it, is printed and only guarded against regression (docs/validation.md).
@@ -121,10 +121,7 @@ TEST(DamBreak, FrontMatchesMartinMoyceAndVolumeIsKept) {
 
 // Still water: after 2 s the interior pressure is within 1 % of rho g h (RMS over interior
 // particles, relative to rho g H), the surface is still at 0.2 m within one spacing, and the
-// peak speed stays below 1e-3 sqrt(g H) (issue 3). The scene names the boundary conditions that
-// hold still water still (corrected gradient, extrapolated wall pressure, half-layer surface
-// pressure, from the initial lattice); docs/validation.md gives what the defaults and a
-// disordered start do.
+// peak speed stays below 1e-3 sqrt(g H), on the defaults.
 TEST(Hydrostatic, StaysInPlace) {
   const auto scene = cosim::validation::load_config("isph_hydrostatic.yaml", schema());
   auto fluid = build_solver<2>(scene);
@@ -150,7 +147,7 @@ TEST(Hydrostatic, StaysInPlace) {
   EXPECT_NEAR(top, 0.1975, 0.005);
   EXPECT_LT(speed, 1e-3 * std::sqrt(9.81 * 0.2));
   std::printf("hydrostatic: largest mean interior density error %.3f %%\n", 100 * worst_density);
-  EXPECT_LT(worst_density, 0.005);  // issue 3: the volume within 0.5 % over every run
+  EXPECT_LT(worst_density, 0.005);  // the volume within 0.5 % over every run
 }
 
 namespace {
@@ -267,11 +264,46 @@ double worst_momentum_imbalance(IsphSolver<2>& fluid, double t_end, double dt_ma
 }  // namespace
 
 // A column held by a gate, then released by the gate rising (`isph_gate_force.yaml`): the force
-// on the gate at rest against the hydrostatic one, and the fluid's momentum balance at every
-// step: d(sum m v) = dt (M g - F_walls), F_walls the fluid's force on all walls as the solver
-// reports it.
-TEST(GateForce, HydrostaticOnTheGateAndMomentumBalancedEveryStep) {
+// on the gate at rest against the hydrostatic one.
+TEST(GateForce, HydrostaticOnTheGate) {
   const auto scene = cosim::validation::load_config("isph_gate_force.yaml", schema());
+  auto fluid = build_solver<2>(scene);
+  const double rho = 1000.0, g = 9.81, depth = 0.1;
+  double gate_force_sum = 0.0, worst_density = 0.0, largest_after_release = 0.0;
+  int gate_samples = 0;
+  while (fluid.time() < 0.7 - 1e-12) {
+    fluid.step(std::min(1e-3, fluid.stable_dt()));
+    const auto& st = fluid.last_stats();
+    worst_density = std::max(worst_density, std::abs(st.density_error_mean));
+    if (fluid.time() > 0.2 && fluid.time() <= 0.5) {
+      gate_force_sum += st.moving_wall_force[0];
+      ++gate_samples;
+    }
+    if (fluid.time() > 0.5)
+      largest_after_release =
+          std::max(largest_after_release, std::hypot(st.wall_force[0], st.wall_force[1]));
+  }
+  const double hydrostatic = 0.5 * rho * g * depth * depth;
+  const double gate_force = gate_force_sum / gate_samples;
+  std::printf(
+      "gate: mean force %.2f N/m over 0.2-0.5 s, hydrostatic %.2f N/m (%+.2f %%); largest wall "
+      "force after the release %.1f N/m; largest mean interior density error %.3f %%\n",
+      gate_force, hydrostatic, 100.0 * (gate_force / hydrostatic - 1.0), largest_after_release,
+      100 * worst_density);
+  // 5 %: the pressure integrated over the gate's wetted face (docs/fluid.md).
+  EXPECT_NEAR(gate_force, hydrostatic, 0.05 * hydrostatic);
+  EXPECT_GT(largest_after_release, 0.0);
+  EXPECT_LT(worst_density, 0.005);  // the volume within 0.5 % over every run
+}
+
+// The same scene with Eq. 14 (`pressure_gradient: symmetric`), whose pairs give their two
+// particles equal and opposite momentum: the fluid's momentum balances at every step, d(sum m
+// v) = dt (M g - F_walls), F_walls the fluid's force on all walls as the solver reports it, to
+// round-off; the gate's force is the walls' pair terms, about 2 % below the hydrostatic one.
+TEST(GateForce, MomentumBalancedEveryStepWithTheSymmetricGradient) {
+  const auto scene = cosim::validation::load_config(
+      "isph_gate_force.yaml", schema(),
+      {{"particle_spacing: 0.005", "particle_spacing: 0.005\n  pressure_gradient: symmetric"}});
   auto fluid = build_solver<2>(scene);
   const double rho = 1000.0, g = 9.81, depth = 0.1;
   double gate_force_sum = 0.0;
@@ -296,24 +328,22 @@ TEST(GateForce, HydrostaticOnTheGateAndMomentumBalancedEveryStep) {
       "momentum imbalance %.2g dt M g; largest wall force after the release %.1f N/m\n",
       gate_force, hydrostatic, 100.0 * (gate_force / hydrostatic - 1.0), worst_imbalance,
       largest_after_release);
-  // 5 %: measured -2.2 % at dx = 5 mm (dt = 1 ms; -2.8 % at 2 ms) and -2.1 % at 2.5 mm, and more
-  // with wider kernels (h/dx 1.6: -3.5 %, 2.0: -4.0 %): the top kernel width of the column
-  // carries less than rho g (H - y) (docs/validation.md).
   EXPECT_NEAR(gate_force, hydrostatic, 0.05 * hydrostatic);
   // Round-off: each step's sums run over some 1,000 particles and their pairs.
   EXPECT_LT(worst_imbalance, 1e-9);
   EXPECT_GT(largest_after_release, 0.0);
   std::printf("gate: largest mean interior density error %.3f %%\n", 100 * worst_density);
-  EXPECT_LT(worst_density, 0.005);  // issue 3: the volume within 0.5 % over every run
+  EXPECT_LT(worst_density, 0.005);  // the volume within 0.5 % over every run
 }
 
 // The same balance with the sub-particle-scale eddy viscosity, which differs from particle to
-// particle (the dam break of `isph_dam_break.yaml` with `smagorinsky: 0.12`): each pair uses the
-// mean of its two viscosities, so it still exchanges equal and opposite momentum.
+// particle (the dam break of `isph_dam_break.yaml` with `smagorinsky: 0.12` and Eq. 14): each
+// pair uses the mean of its two viscosities, so it still exchanges equal and opposite momentum.
 TEST(GateForce, MomentumBalancedWithTheEddyViscosity) {
   const auto scene = cosim::validation::load_config(
       "isph_dam_break.yaml", schema(),
-      {{"particle_spacing: 0.005", "particle_spacing: 0.005\n  smagorinsky: 0.12"}});
+      {{"particle_spacing: 0.005",
+        "particle_spacing: 0.005\n  smagorinsky: 0.12\n  pressure_gradient: symmetric"}});
   auto fluid = build_solver<2>(scene);
   const double worst = worst_momentum_imbalance(fluid, 0.2, 1e-3, [](const IsphSolver<2>&) {});
   std::printf("dam break with smagorinsky 0.12: largest momentum imbalance %.2g dt M g\n", worst);
@@ -324,7 +354,7 @@ TEST(GateForce, MomentumBalancedWithTheEddyViscosity) {
 // the layer drains through it. The model's answer (Eq. 6 integrated over the water column, p =
 // 0 at the surface and below the layer) is an ODE for the height H above the layer: the
 // surface's fall over 0.3 s within 10 % of it, the volume within 0.5 % at every step, no
-// particle lost, mass exact. (Until session 9 the layer passed a third of the model's rate:
+// particle lost, mass exact. (The layer once passed a third of the model's rate:
 // the water just outside a zone, where the smoothed porosity is still below 1, had D50 = 0 and
 // so an infinite resistance.)
 namespace {
@@ -401,7 +431,7 @@ void check_seepage_against_the_model(const cosim::scene::Scene& scene) {
                                       : "Eq. 6",
       fall, model_fall, 100.0 * fall / model_fall, -u, 100 * worst_density);
   EXPECT_EQ(p.fluid_count, n);
-  EXPECT_LT(worst_density, 0.005);  // issue 3: volume within 0.5 % over every validation run
+  EXPECT_LT(worst_density, 0.005);  // the volume within 0.5 % over every validation run
   EXPECT_EQ(mass, mass0);
   EXPECT_NEAR(fall, model_fall, 0.1 * model_fall);
 }

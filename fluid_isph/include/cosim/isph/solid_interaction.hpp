@@ -132,8 +132,9 @@ struct SolidExchange {
 template <int D>
 class SolidInteraction {
  public:
+  // `tank_lo`, `tank_hi`: the fluid domain, whose walls truncate the porosity kernels.
   SolidInteraction(InteractionSettings settings, const Kernel<D>& kernel, double fluid_density,
-                   double kinematic_viscosity, Vec<D> gravity);
+                   double kinematic_viscosity, Vec<D> gravity, Vec<D> tank_lo, Vec<D> tank_hi);
 
   void set_solids(SolidSample<D> solids);
   const SolidSample<D>& solids() const { return solids_; }
@@ -147,15 +148,18 @@ class SolidInteraction {
   // Depth (m) of the slab a 2D bead stands for: the fluid receives force / depth; 1 in 3D.
   double force_depth(std::size_t k) const;
 
-  // Eqs. 21-22: 1 - eps at each particle from the solids, with the kernel normalized over the
-  // part of its support inside the tank (1 minus the boundary particles' share), and its rate
+  // Eqs. 21-22: 1 - eps at each particle from the solids, each bead's kernel normalized over
+  // the part of its support (centred at the particle) inside the tank, so that a uniform bed
+  // reads its solid fraction up to the walls whatever the kernels' width, and its rate
   // d(1 - eps)/dt at the fixed point (1/s) from the solids' velocities: the source of the
   // continuity equation d eps/dt + div v_bar = 0. Fluid particles only; the others get 0.
   struct Fraction {
     std::vector<double> value, rate;
   };
-  Fraction solid_fraction(const FluidParticles<D>& particles,
-                          const std::vector<double>& boundary_share) const;
+  Fraction solid_fraction(const FluidParticles<D>& particles) const;
+  // The part inside the tank of a kernel of smoothing length h centred at x (1 far from the
+  // walls; at least 1/4).
+  double inside_fraction(const Vec<D>& x, double h) const;
 
   // Eq. 23 and the forces: returns the exchange at each solid and writes the reaction (of the
   // drag; of the whole force in the conservative form) on each fluid particle into `fluid_force`
@@ -174,6 +178,11 @@ class SolidInteraction {
   Kernel<D> kernel_;
   double rho_, nu_;
   Vec<D> gravity_;
+  Vec<D> tank_lo_, tank_hi_;
+  // The kernel's volume beyond a plane at distance s h from its centre, at s = 0, ds, 2 ds, ...
+  std::vector<double> beyond_;
+  double beyond_step_ = 0.0;
+  double beyond(double s) const;  // interpolated in the table; s in units of h
   SolidSample<D> solids_;
   std::vector<double> porosity_h_;  // m, per solid
   double porosity_support_ = 0.0;   // m, the largest porosity kernel's
