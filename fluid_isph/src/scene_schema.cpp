@@ -56,11 +56,12 @@ scene::Key fluid_section_schema() {
       Key::number("relaxation")
           .at_least(0)
           .at_most(1)
-          .fallback("0.5")
+          .fallback("0.2")
           .meaning("alpha of the density-relaxation source term (Eq. 20) per step of the flow's "
                    "own time scale (the smaller of the CFL step and 0.25 sqrt(h/g)): a shorter "
                    "step dt uses alpha dt over that step, so the relaxation acts at one rate "
-                   "whatever the step (docs/fluid.md)"));
+                   "whatever the step; left out, 0.2 with the corrected pressure gradient and "
+                   "0.5 with Eq. 14 (docs/fluid.md)"));
   keys.push_back(Key::number("relaxation_time")
                      .unit("s")
                      .at_least(0)

@@ -238,6 +238,11 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     interaction.beta_c = s.resistance.beta_c;
     s.interaction = interaction;
   }
+  // Eq. 14's zero-order error on particle disorder (2 p grad C) has only the relaxation to
+  // hold it: at alpha 0.2 still water under Eq. 14 blows up within 0.1 s, at 0.5 it stays. The
+  // corrected gradient has no such error, and a weaker relaxation puts less energy into violent
+  // flows (docs/fluid.md), so it keeps the schema's default.
+  if (!s.corrected_gradient && !scene.names("fluid.relaxation")) s.relaxation = 0.5;
   auto zone_eps = [&](const Vec<D>& x) { return zones.at(x); };
 
   // The solid boxes inside the tank: the gate first (wall 0), then the fixed `boxes`; for the

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "cosim/isph/scene_setup.hpp"
@@ -15,16 +13,8 @@
 namespace {
 
 using namespace cosim;
-
-template <int D>
-double mechanical_energy(const isph::IsphSolver<D>& fluid) {
-  const auto& p = fluid.particles();
-  const Vec<D> g = fluid.settings().gravity;
-  double e = 0.0;
-  for (std::size_t i = 0; i < p.fluid_count; ++i)
-    e += p.mass[i] * (0.5 * p.velocity[i].squaredNorm() - g.dot(p.position[i]));
-  return e;
-}
+using stability::mechanical_energy;
+using stability::releasable_energy;
 
 std::size_t nearest(const isph::FluidParticles<2>& p, const Vec<2>& x) {
   std::size_t best = 0;
@@ -48,7 +38,7 @@ TEST(FluidHardCases, IsolatedDropletsAndAThinSheetStayBounded) {
   // The fastest impact: the droplet after falling from 0.15 m to the pool.
   const double impact_speed = std::sqrt(2.0 * g * (top - pool));
   double y = p.position[droplet](1), v = 0.0;  // the point mass
-  const double e0 = mechanical_energy(fluid);
+  const double e0 = mechanical_energy(fluid), releasable = releasable_energy(fluid);
   double worst_fall_error = 0.0, worst_pressure = 0.0, worst_density = 0.0, worst_rise = 0.0;
   double density_time = 0.0;
   while (fluid.time() < 0.2 - 1e-12) {
@@ -59,7 +49,7 @@ TEST(FluidHardCases, IsolatedDropletsAndAThinSheetStayBounded) {
     y += v * dt;
     if (y > pool + 0.02) {  // well above the pool: alone
       worst_fall_error = std::max(worst_fall_error, std::abs(p.position[droplet](1) - y));
-      EXPECT_EQ(p.pressure[droplet], 0.0) << "an isolated particle is free surface";
+      EXPECT_TRUE(p.free_surface[droplet]) << "an isolated particle is free surface";
     }
     for (std::size_t i = 0; i < p.fluid_count; ++i)
       worst_pressure = std::max(worst_pressure, std::abs(p.pressure[i]));
@@ -78,24 +68,27 @@ TEST(FluidHardCases, IsolatedDropletsAndAThinSheetStayBounded) {
   EXPECT_LT(worst_density, 0.01);
   // Bounded: within ten times the hydrostatic plus the stagnation pressure of the impact.
   EXPECT_LT(worst_pressure, 10.0 * (rho * g * pool + 0.5 * rho * impact_speed * impact_speed));
-  // Never above its start by 1 % of e0 (measured in session 12: no rise at all; when the case
-  // was added, +3.8 % as the sheet landed, docs/validation.md).
-  EXPECT_LT(worst_rise, 0.01 * std::abs(e0));
+  // Gravity is the only source: never above its start by more than 1 % of what the water can
+  // release.
+  EXPECT_LT(worst_rise, 0.01 * releasable);
 }
 
 // The gate jumps from rest to 0.68 m/s at t = 0: the water behind it must not pass through the
-// gate, keep its volume, and gain no more energy than the gate's work could give.
+// gate, keep its volume, and gain no more energy than the gate's work could give (none: it
+// slides along the water).
 namespace {
 
 struct GateRun {
-  double x_front = 0.0, worst_density = 0.0, worst_pressure = 0.0, worst_rise = 0.0, e0 = 0.0;
+  double x_front = 0.0, worst_density = 0.0, worst_pressure = 0.0, worst_rise = 0.0;
+  double releasable = 0.0;  // J/m, what the column can release (releasable_energy)
 };
 
 GateRun run_gate_from_rest(const scene::Scene& scene, const char* name) {
   auto fluid = isph::build_solver<2>(scene);
   const auto& p = fluid.particles();
   GateRun r;
-  r.e0 = mechanical_energy(fluid);
+  const double e0 = mechanical_energy(fluid);
+  r.releasable = releasable_energy(fluid);
   double pressure_time = 0.0, rise_time = 0.0;
   while (fluid.time() < 0.3 - 1e-12) {
     fluid.step(std::min(1e-4, fluid.stable_dt()));
@@ -117,16 +110,16 @@ GateRun run_gate_from_rest(const scene::Scene& scene, const char* name) {
       r.x_front = std::max(r.x_front, x(0));
     }
     r.worst_density = std::max(r.worst_density, std::abs(fluid.last_stats().density_error_mean));
-    if (mechanical_energy(fluid) - r.e0 > r.worst_rise) {
-      r.worst_rise = mechanical_energy(fluid) - r.e0;
+    if (mechanical_energy(fluid) - e0 > r.worst_rise) {
+      r.worst_rise = mechanical_energy(fluid) - e0;
       rise_time = fluid.time();
     }
   }
   std::printf(
       "%s: front at %.3f m, mean density error <= %.4f, |p| <= %.0f Pa (t = %.4f s), energy "
-      "rise %.3g J/m (t = %.4f s) of %.3g J/m\n",
+      "rise %.3g J/m (t = %.4f s), %.2f %% of the %.3g J/m the column can release\n",
       name, r.x_front, r.worst_density, r.worst_pressure, pressure_time, r.worst_rise, rise_time,
-      std::abs(r.e0));
+      100 * r.worst_rise / r.releasable, r.releasable);
   return r;
 }
 
@@ -142,41 +135,34 @@ void expect_gate_bounds(const GateRun& r) {
 
 }  // namespace
 
+// On the defaults. The corrected gradient is first-order consistent but not a pair force: it
+// does not conserve energy, and the column gains some while it collapses (docs/fluid.md). The
+// bound is that it stays bounded, at a tenth of what the column can release.
 TEST(FluidHardCases, GateStartingAt068FromRest) {
   const GateRun r =
       run_gate_from_rest(stability::load_hard_case("gate_from_rest.yaml"), "gate from rest");
   expect_gate_bounds(r);
-  // With the main job's per-step shifting the energy rises by 4.5 % of e0 by t = 0.057 s (the
-  // gate does no such work): the shifting stirs the water at this dt = 1e-4 s (docs/fluid.md).
-  // The margin stated for this setting is 10 %; the travelled shifting of the next test keeps
-  // 1 %, but costs the main job twice its density error (docs/validation.md).
-  EXPECT_LT(r.worst_rise, 0.1 * std::abs(r.e0));
+  EXPECT_LT(r.worst_rise, 0.1 * r.releasable);
 }
 
-// The same with the shifting moving each particle by the distance it travelled (`fluid.
-// shifting_distance: travelled`, A = 2): then the energy stays within 1 % of its start
-// (measured 0.15 %, at the jump of the first step).
-TEST(FluidHardCases, GateFromRestWithTravelledShiftingKeepsItsEnergy) {
-  std::ifstream file(std::string(COSIM_SOURCE_DIR) + "/tests/stability/scenes/gate_from_rest.yaml");
-  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  const std::string per_step = "  shifting: 0.5\n";
-  ASSERT_NE(text.find(per_step), std::string::npos) << "the scene's shifting line changed";
-  text.replace(text.find(per_step), per_step.size(),
-               "  shifting: 2.0\n  shifting_distance: travelled\n");
+// With Eq. 14, whose pair terms are antisymmetric (`fluid.pressure_gradient: symmetric`), the
+// same start gains nothing beyond 1 % of what the column can release.
+TEST(FluidHardCases, GateFromRestWithTheSymmetricGradientKeepsItsEnergy) {
   const GateRun r = run_gate_from_rest(
-      scene::Scene::parse(
-          text, "gate_from_rest.yaml (travelled shifting)",
-          scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema())),
-      "gate from rest, travelled shifting");
+      stability::load_hard_case("gate_from_rest.yaml",
+                                {{"  particle_spacing: 0.003\n",
+                                  "  particle_spacing: 0.003\n  pressure_gradient: symmetric\n"}}),
+      "gate from rest, Eq. 14");
   expect_gate_bounds(r);
-  EXPECT_LT(r.worst_rise, 0.01 * std::abs(r.e0));
+  EXPECT_LT(r.worst_rise, 0.01 * r.releasable);
 }
 
-// Still water 80 particle rows deep with the boundary conditions of a hydrostatic field (the
-// scene's comment: the defaults go unstable here): it stays still, keeps its volume and its
-// pressure.
-TEST(FluidHardCases, FineHydrostaticColumnStaysStill) {
-  const auto scene = stability::load_hard_case("fine_hydrostatic.yaml");
+// Still water 80 particle rows deep, on the defaults: it stays still, keeps its volume and its
+// hydrostatic pressure (the resolution at which the projection used to stir itself up).
+TEST(FluidHardCases, StillWaterEightyRowsDeepStaysStill) {
+  const auto scene = stability::load_hard_case(
+      "still_water.yaml",
+      {{"particle_spacing: 0.005", "particle_spacing: 0.00125"}, {"end: 1.0", "end: 0.3"}});
   auto fluid = isph::build_solver<2>(scene);
   const auto& p = fluid.particles();
   const double g = 9.81, rho = 1000.0, depth = 0.1;
@@ -196,7 +182,7 @@ TEST(FluidHardCases, FineHydrostaticColumnStaysStill) {
   }
   const double rms = std::sqrt(err2 / static_cast<double>(interior)) / (rho * g * depth);
   std::printf(
-      "fine hydrostatic: peak speed %.4f m/s, mean density error <= %.4f, RMS pressure "
+      "still water, 80 rows: peak speed %.4f m/s, mean density error <= %.4f, RMS pressure "
       "error %.4f of rho g H at 0.3 s\n",
       worst_speed, worst_density, rms);
   EXPECT_LT(worst_speed, 0.01 * std::sqrt(g * depth));
@@ -218,7 +204,7 @@ TEST(FluidHardCases, SeepageThroughALayerAtHalfTheSpacing) {
   auto fluid = isph::build_solver<2>(scene);
   const auto& p = fluid.particles();
   const double g = 9.81, rho = 1000.0, column = 0.3;  // water 0.2 m above a 0.1 m layer
-  const double e0 = mechanical_energy(fluid);
+  const double e0 = mechanical_energy(fluid), releasable = releasable_energy(fluid);
   double worst_density = 0.0, worst_pressure = 0.0, worst_rise = 0.0;
   while (fluid.time() < 0.3 - 1e-12) {
     fluid.step(std::min(1e-3, fluid.stable_dt()));
@@ -233,5 +219,5 @@ TEST(FluidHardCases, SeepageThroughALayerAtHalfTheSpacing) {
       p.fluid_count, 100 * worst_density, worst_pressure, worst_rise);
   EXPECT_LT(worst_density, 0.005);
   EXPECT_LT(worst_pressure, 10.0 * rho * g * column);
-  EXPECT_LT(worst_rise, 1e-3 * std::abs(e0));  // measured: never above it
+  EXPECT_LT(worst_rise, 0.01 * releasable);
 }
