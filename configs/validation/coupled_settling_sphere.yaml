@@ -2,14 +2,15 @@
 # nu = 6e-6 m^2/s gives a particle Reynolds number of about 100 at the terminal speed
 # (0.222 m/s with Schiller-Naumann); validation.coupled.SettlingSphere* edit nu to 3e-5 (Re
 # about 10) and change the drag law. The tank (11 d wide) slows the bead by its return flow;
-# the bead starts 0.065 m up and is timed over 0.15-0.25 s. The coupling kernel is twice as
-# wide as the fluid's (coupling_width: 2): with the fluid's own kernel the bead's reaction drags
+# the bead starts 0.065 m up and is timed over 0.15-0.25 s. The water is 0.08 m deep under a
+# 5 mm air gap at every spacing the tests use (a tank filled to its lid blows up at dx = 3.3 mm,
+# docs/validation.md). The coupling kernel is twice as wide as the fluid's (coupling_width: 2): with the fluid's own kernel the bead's reaction drags
 # the fluid it reads along and it settles 8 % too fast at Re 10 (docs/coupling.md).
 dimension: 3
 gravity: [0, 0, -9.81]
 time: {end: 0.25, dt: 2.0e-3}
 geometry:
-  tank: {min: [0, 0, 0], max: [0.03, 0.03, 0.08]}
+  tank: {min: [0, 0, 0], max: [0.03, 0.03, 0.085]}
 fluid:
   executable: isph
   kinematic_viscosity: 6.0e-6

@@ -61,13 +61,13 @@ TEST(SettlingSphere, ReynoldsNumber100WithinFivePercent) {
 }
 
 // The paper's bead in water (nu = 1e-6 m^2/s): terminal speed about 0.343 m/s, Re about 930,
-// within 2 % of Schiller-Naumann (issue 5). The tank is made taller (0.14 m) so that the bead
+// within 2 % of Schiller-Naumann (issue 5). The tank is made taller (0.145 m, the water 0.14 m deep) so that the bead
 // falls 0.15 s at its terminal speed and still ends 12 d above the floor.
 TEST(SettlingSphere, GlassBeadInWaterWithinTwoPercent) {
   const Settling s =
       settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 1.0e-6"},
               {"end: 0.25", "end: 0.30"},
-              {"max: [0.03, 0.03, 0.08]", "max: [0.03, 0.03, 0.14]"},
+              {"max: [0.03, 0.03, 0.085]", "max: [0.03, 0.03, 0.145]"},
               {"max: [0.03, 0.03, 0.08]", "max: [0.03, 0.03, 0.14]"},
               {"position: [0.015, 0.015, 0.065]", "position: [0.015, 0.015, 0.125]"}});
   report("glass bead in water (Re ~ 930), ergun_wen_yu, dx = d", s);
@@ -105,7 +105,7 @@ TEST(SettlingSphere, ReynoldsNumberPointOneInAWideTank) {
   const Settling s =
       settle({{"kinematic_viscosity: 6.0e-6", "kinematic_viscosity: 4.0e-4"},
               {"end: 0.25", "end: 0.14"},
-              {"max: [0.03, 0.03, 0.08]", "max: [0.0594, 0.0594, 0.08]"},
+              {"max: [0.03, 0.03, 0.085]", "max: [0.0594, 0.0594, 0.085]"},
               {"max: [0.03, 0.03, 0.08]", "max: [0.0594, 0.0594, 0.08]"},
               {"position: [0.015, 0.015, 0.065]", "position: [0.0297, 0.0297, 0.065]"},
               {"archimedes, coupling_width: 2}", "archimedes, coupling_width: 3}"}},
