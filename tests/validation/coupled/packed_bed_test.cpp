@@ -156,9 +156,9 @@ TEST(PackedBed, PressureDropMatchesErgun) {
       sum_moment / static_cast<double>(moment_samples), sum_mass_ratio / samples);
   EXPECT_NEAR(gradient, ergun_gradient, 0.05 * ergun_gradient);
   // The liquid inside against continuity. On the defaults it reads 9 % slow (0.0100 against
-  // 0.0110 m/s; within 1 % with the settings this scene named before each bead's kernel became
-  // at least a spacing of its diameter wide): an open defect (docs/validation.md), bounded here
-  // at 10 % so that it cannot grow unseen.
+  // 0.0110 m/s), and the fluid particles' own Darcy velocity there as much (0.0048 against
+  // 0.0052 m/s): the fluid passes too little through the bed, not only the beads' reading of
+  // it. An open defect (docs/validation.md), bounded at 10 % so that it cannot grow unseen.
   const double continuity = (1 - eps) * speed / eps;
   EXPECT_NEAR(sum_interior_speed / static_cast<double>(interior_beads), continuity,
               0.10 * continuity);
