@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -58,8 +59,8 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
       ppe_(s_.solver, s_.solver_tolerance, s_.solver_max_iterations, s_.solver_reuses_hierarchy),
       zones_(s_.porous_zones, s_.tank_lo, s_.tank_hi, s_.porous_face_width) {
   if (s_.interaction)
-    interaction_.emplace(*s_.interaction, kernel_, s_.density, s_.viscosity, s_.gravity,
-                         s_.tank_lo, s_.tank_hi);
+    interaction_.emplace(*s_.interaction, kernel_, s_.density, s_.viscosity, s_.gravity, s_.tank_lo,
+                         s_.tank_hi);
   eddy_viscosity_.assign(p_.size(), 0.0);
   // Each dummy mirrors the pressure of its nearest wall particle (the geometry is rigid, so the
   // pairing is fixed).
@@ -92,6 +93,30 @@ IsphSolver<D>::IsphSolver(IsphSettings<D> settings, FluidParticles<D> particles,
     if (r2 > 0.0 && r2 < kernel_.support() * kernel_.support()) ++lattice_neighbours_;
   }
   update_porosity();
+}
+
+template <int D>
+std::string IsphSolver<D>::unresolved_coupling_note() const {
+  // The overlap model (Eqs. 21-25) is unresolved: a bead is a point smoothed over a kernel of
+  // fluid. A bead wider than the fluid's spacing covers fluid particles of its own, and its
+  // kernel is widened to keep it a few diameters wide (SolidInteraction::porosity_h).
+  const auto& solids = interaction_->solids();
+  std::size_t widest = 0;
+  for (std::size_t k = 1; k < solids.size(); ++k)
+    if (solids.diameter[k] > solids.diameter[widest]) widest = k;
+  const double ratio = solids.size() > 0 ? solids.diameter[widest] / s_.spacing : 0.0;
+  if (ratio <= 1.0 + 1e-9) return "";
+  std::ostringstream text;
+  text << (ratio > 2.0 ? "WARNING: " : "NOTE: ") << "solid id " << solids.id[widest] << " is "
+       << std::setprecision(3) << ratio
+       << " fluid particle spacings wide (fluid.particle_spacing: " << s_.spacing
+       << "): its porosity kernel is widened to h = " << interaction_->porosity_h(widest) * 1e3
+       << " mm";
+  if (ratio > 2.0)
+    text << "; the unresolved coupling assumes solids no wider than the fluid's spacing "
+            "(docs/coupling.md): coarsen fluid.particle_spacing to at least "
+         << solids.diameter[widest] / 2.0 << " m or expect a drag error";
+  return text.str();
 }
 
 template <int D>
@@ -157,6 +182,7 @@ std::vector<std::string> IsphSolver<D>::active_terms() const {
       terms.push_back(
           std::string("buoyancy on the solids: ") +
           (*in.buoyancy == BuoyancyModel::Archimedes ? "archimedes (Eq. 26)" : "-V_s grad p"));
+    if (std::string note = unresolved_coupling_note(); !note.empty()) terms.push_back(note);
   }
   if (walls_move()) terms.push_back("moving walls");
   if (s_.shifting.coefficient > 0)
@@ -1146,7 +1172,8 @@ void IsphSolver<D>::check_state() const {
            << " (t = " << time_ << " s), position " << to_string<D>(p_.position[i])
            << ", exceeds the bound " << s_.max_speed << " m/s (fluid.max_speed)"
            << "; likely cause: a particle squeezed against a wall or shot out of a splash by "
-           << "the density relaxation; particle shifting (fluid.shifting: 0.5) damps it";
+           << "the density relaxation (fluid.relaxation: " << s_.relaxation
+           << ")";
       throw IsphError(text.str());
     }
     const Vec<D>& x = p_.position[i];

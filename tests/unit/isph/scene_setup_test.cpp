@@ -22,10 +22,11 @@ geometry:
                            tank_width + R"(, 0.1]}
 fluid:
   executable: isph
-  particle_spacing: )" + spacing + R"(
+  particle_spacing: )" + spacing +
+                           R"(
   regions:
-    - {min: [)" + region_min + R"(, 0], max: [)" +
-                           tank_width + ", " + depth + R"(]}
+    - {min: [)" + region_min +
+                           R"(, 0], max: [)" + tank_width + ", " + depth + R"(]}
 )";
   return solver_from(text, "gap.yaml");
 }
@@ -218,6 +219,34 @@ TEST(SceneSetup, PorousZoneOfPorosityOneIsAWarning) {
   for (const auto& t : solver.active_terms())
     warned = warned || t.find("WARNING: every fluid.porous_zones entry has porosity 1") == 0;
   EXPECT_TRUE(warned);
+}
+
+// A solid wider than the fluid's spacing breaks the unresolved coupling's assumption: a NOTE up
+// to twice the spacing, a WARNING beyond, each naming the widest solid and the spacing.
+TEST(SceneSetup, ASolidWiderThanTheFluidSpacingIsSaid) {
+  auto solver =
+      solver_from(water_layer_scene("  interaction: {drag: ergun_wen_yu, buoyancy: archimedes}\n"),
+                  "bead.yaml");
+  const auto said = [&](double diameter) {
+    SolidSample<2> beads;
+    beads.id = {3, 7};
+    beads.position = {Vec<2>(0.01, 0.02), Vec<2>(0.03, 0.02)};
+    beads.velocity = {Vec<2>::Zero(), Vec<2>::Zero()};
+    beads.diameter = {0.004, diameter};
+    beads.density = {2500, 2500};
+    solver.set_solids(beads);
+    std::string out;
+    for (const auto& t : solver.active_terms())
+      if (t.find("fluid particle spacings wide") != std::string::npos) out = t;
+    return out;
+  };
+  EXPECT_EQ(said(0.005), "") << "a solid as wide as the spacing is what the model assumes";
+  const std::string note = said(0.0075);
+  EXPECT_EQ(note.rfind("NOTE: solid id 7 is 1.5 fluid particle spacings wide", 0), 0u) << note;
+  const std::string warning = said(0.015);
+  EXPECT_EQ(warning.rfind("WARNING: solid id 7 is 3 fluid particle spacings wide", 0), 0u)
+      << warning;
+  EXPECT_NE(warning.find("fluid.particle_spacing: 0.005"), std::string::npos) << warning;
 }
 
 // A zone's porosity averages over every combination of the earlier zones it overlaps: more

@@ -232,6 +232,8 @@ class IsphSolver {
   bool conservative_exchange() const {
     return interaction_ && interaction_->settings().momentum == MomentumExchange::Conservative;
   }
+  // A NOTE or WARNING when a solid is wider than the fluid's spacing; empty otherwise.
+  std::string unresolved_coupling_note() const;
   void correct(double dt);
   void keep_out_of_walls(double dt);  // dt: the step just taken
   void check_state() const;
