@@ -14,6 +14,7 @@ tolerance of docs/validation.md, 0.5 % for the volume, and for still water 0.01 
 the lattice, 0.05 sqrt(g H) after the first 0.1 s from a disordered lattice.
 
   bench/robustness/run.py                        the whole matrix (hours on 2 cores)
+  bench/robustness/run.py --max-refinement 2 --jobs 2      the 1x and 2x cells
   bench/robustness/run.py --cases still_water,isph_dam_break
   bench/robustness/run.py --only still_water@8 --check    one run; exit 1 if a bound fails
 
@@ -83,15 +84,6 @@ def reference_of(name, scene):
     if name == "coupled_packed_bed":
         return references.packed_bed_error, "pressure gradient / Ergun - 1", 0.10
     return None
-
-
-def get_key(tree, dotted):
-    node = tree
-    for k in dotted.split("."):
-        if not isinstance(node, dict) or k not in node:
-            return None
-        node = node[k]
-    return node
 
 
 def drop_key(tree, dotted):
@@ -242,6 +234,8 @@ def main():
     parser.add_argument("--check", action="store_true", help="exit 1 when a cell fails a bound")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="set a scene key in every cell (an experiment, not the matrix)")
+    parser.add_argument("--max-refinement", type=int, default=8,
+                        help="leave out the cells finer than this factor (2: the 1x and 2x cells)")
     parser.add_argument("--jobs", type=int, default=1,
                         help="cells run side by side (each cosim on OMP_NUM_THREADS threads)")
     args = parser.parse_args()
@@ -261,7 +255,8 @@ def main():
             if name not in known:
                 sys.exit("robustness: unknown scene '%s'; scenes are %s" % (name, ", ".join(known)))
             dim = yaml.safe_load(open(known[name]))["dimension"]
-            cells += [(name, f) for f in REFINEMENTS[dim] + EXTRA.get(name, [])]
+            cells += [(name, f) for f in REFINEMENTS[dim] + EXTRA.get(name, [])
+                      if f <= args.max_refinement]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         settings = [(k, yaml.safe_load(v)) for k, _, v in (s.partition("=") for s in args.set)]
         futures = [pool.submit(run, name, known[name], factor, args.out, args.reuse, settings)

@@ -261,6 +261,27 @@ double worst_momentum_imbalance(IsphSolver<2>& fluid, double t_end, double dt_ma
   return worst;
 }
 
+// What the gate-force tests read at each step of `isph_gate_force.yaml`: the gate's force while
+// it holds the column (0.2-0.5 s), the walls' force after the release, the volume.
+struct GateForceSample {
+  double force_sum = 0.0, largest_after_release = 0.0, worst_density = 0.0;
+  int samples = 0;
+  void observe(const IsphSolver<2>& fluid) {
+    const auto& st = fluid.last_stats();
+    worst_density = std::max(worst_density, std::abs(st.density_error_mean));
+    if (fluid.time() > 0.2 && fluid.time() <= 0.5) {
+      force_sum += st.moving_wall_force[0];
+      ++samples;
+    }
+    if (fluid.time() > 0.5)
+      largest_after_release =
+          std::max(largest_after_release, std::hypot(st.wall_force[0], st.wall_force[1]));
+  }
+  double mean_force() const { return force_sum / samples; }
+};
+
+constexpr double kGateHydrostatic = 0.5 * 1000.0 * 9.81 * 0.1 * 0.1;  // N/m, rho g H^2 / 2
+
 }  // namespace
 
 // A column held by a gate, then released by the gate rising (`isph_gate_force.yaml`): the force
@@ -268,32 +289,20 @@ double worst_momentum_imbalance(IsphSolver<2>& fluid, double t_end, double dt_ma
 TEST(GateForce, HydrostaticOnTheGate) {
   const auto scene = cosim::validation::load_config("isph_gate_force.yaml", schema());
   auto fluid = build_solver<2>(scene);
-  const double rho = 1000.0, g = 9.81, depth = 0.1;
-  double gate_force_sum = 0.0, worst_density = 0.0, largest_after_release = 0.0;
-  int gate_samples = 0;
+  GateForceSample gate;
   while (fluid.time() < 0.7 - 1e-12) {
     fluid.step(std::min(1e-3, fluid.stable_dt()));
-    const auto& st = fluid.last_stats();
-    worst_density = std::max(worst_density, std::abs(st.density_error_mean));
-    if (fluid.time() > 0.2 && fluid.time() <= 0.5) {
-      gate_force_sum += st.moving_wall_force[0];
-      ++gate_samples;
-    }
-    if (fluid.time() > 0.5)
-      largest_after_release =
-          std::max(largest_after_release, std::hypot(st.wall_force[0], st.wall_force[1]));
+    gate.observe(fluid);
   }
-  const double hydrostatic = 0.5 * rho * g * depth * depth;
-  const double gate_force = gate_force_sum / gate_samples;
   std::printf(
       "gate: mean force %.2f N/m over 0.2-0.5 s, hydrostatic %.2f N/m (%+.2f %%); largest wall "
       "force after the release %.1f N/m; largest mean interior density error %.3f %%\n",
-      gate_force, hydrostatic, 100.0 * (gate_force / hydrostatic - 1.0), largest_after_release,
-      100 * worst_density);
+      gate.mean_force(), kGateHydrostatic, 100.0 * (gate.mean_force() / kGateHydrostatic - 1.0),
+      gate.largest_after_release, 100 * gate.worst_density);
   // 5 %: the pressure integrated over the gate's wetted face (docs/fluid.md).
-  EXPECT_NEAR(gate_force, hydrostatic, 0.05 * hydrostatic);
-  EXPECT_GT(largest_after_release, 0.0);
-  EXPECT_LT(worst_density, 0.005);  // the volume within 0.5 % over every run
+  EXPECT_NEAR(gate.mean_force(), kGateHydrostatic, 0.05 * kGateHydrostatic);
+  EXPECT_GT(gate.largest_after_release, 0.0);
+  EXPECT_LT(gate.worst_density, 0.005);  // the volume within 0.5 % over every run
 }
 
 // The same scene with Eq. 14 (`pressure_gradient: symmetric`), whose pairs give their two
@@ -305,35 +314,20 @@ TEST(GateForce, MomentumBalancedEveryStepWithTheSymmetricGradient) {
       "isph_gate_force.yaml", schema(),
       {{"particle_spacing: 0.005", "particle_spacing: 0.005\n  pressure_gradient: symmetric"}});
   auto fluid = build_solver<2>(scene);
-  const double rho = 1000.0, g = 9.81, depth = 0.1;
-  double gate_force_sum = 0.0;
-  int gate_samples = 0;
-  double largest_after_release = 0.0, worst_density = 0.0;
+  GateForceSample gate;
   const double worst_imbalance =
-      worst_momentum_imbalance(fluid, 0.7, 1e-3, [&](const IsphSolver<2>& f) {
-        const auto& st = f.last_stats();
-        worst_density = std::max(worst_density, std::abs(st.density_error_mean));
-        if (f.time() > 0.2 && f.time() <= 0.5) {
-          gate_force_sum += st.moving_wall_force[0];
-          ++gate_samples;
-        }
-        if (f.time() > 0.5)
-          largest_after_release =
-              std::max(largest_after_release, std::hypot(st.wall_force[0], st.wall_force[1]));
-      });
-  const double hydrostatic = 0.5 * rho * g * depth * depth;
-  const double gate_force = gate_force_sum / gate_samples;
+      worst_momentum_imbalance(fluid, 0.7, 1e-3, [&](const IsphSolver<2>& f) { gate.observe(f); });
   std::printf(
       "gate: mean force %.2f N/m over 0.2-0.5 s, hydrostatic %.2f N/m (%+.2f %%); largest "
-      "momentum imbalance %.2g dt M g; largest wall force after the release %.1f N/m\n",
-      gate_force, hydrostatic, 100.0 * (gate_force / hydrostatic - 1.0), worst_imbalance,
-      largest_after_release);
-  EXPECT_NEAR(gate_force, hydrostatic, 0.05 * hydrostatic);
+      "momentum imbalance %.2g dt M g; largest wall force after the release %.1f N/m; largest "
+      "mean interior density error %.3f %%\n",
+      gate.mean_force(), kGateHydrostatic, 100.0 * (gate.mean_force() / kGateHydrostatic - 1.0),
+      worst_imbalance, gate.largest_after_release, 100 * gate.worst_density);
+  EXPECT_NEAR(gate.mean_force(), kGateHydrostatic, 0.05 * kGateHydrostatic);
   // Round-off: each step's sums run over some 1,000 particles and their pairs.
   EXPECT_LT(worst_imbalance, 1e-9);
-  EXPECT_GT(largest_after_release, 0.0);
-  std::printf("gate: largest mean interior density error %.3f %%\n", 100 * worst_density);
-  EXPECT_LT(worst_density, 0.005);  // the volume within 0.5 % over every run
+  EXPECT_GT(gate.largest_after_release, 0.0);
+  EXPECT_LT(gate.worst_density, 0.005);  // the volume within 0.5 % over every run
 }
 
 // The same balance with the sub-particle-scale eddy viscosity, which differs from particle to
