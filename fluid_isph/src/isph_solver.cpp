@@ -1172,8 +1172,7 @@ void IsphSolver<D>::check_state() const {
            << " (t = " << time_ << " s), position " << to_string<D>(p_.position[i])
            << ", exceeds the bound " << s_.max_speed << " m/s (fluid.max_speed)"
            << "; likely cause: a particle squeezed against a wall or shot out of a splash by "
-           << "the density relaxation (fluid.relaxation: " << s_.relaxation
-           << ")";
+           << "the density relaxation (fluid.relaxation: " << s_.relaxation << ")";
       throw IsphError(text.str());
     }
     const Vec<D>& x = p_.position[i];

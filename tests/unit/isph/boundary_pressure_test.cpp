@@ -86,9 +86,10 @@ TEST(BoundaryPressure, HalfLayerHoldsStillWaterUpUnderTheSymmetricGradient) {
     return worst;
   };
   const double half = compression(""), zero = compression("  surface_pressure: zero");
-  std::printf("still column under Eq. 14: largest mean density error %.4f %% with the half "
-              "layer, %.4f %% with p = 0 at the surface\n",
-              100 * half, 100 * zero);
+  std::printf(
+      "still column under Eq. 14: largest mean density error %.4f %% with the half "
+      "layer, %.4f %% with p = 0 at the surface\n",
+      100 * half, 100 * zero);
   EXPECT_GT(zero, 0.0);
   EXPECT_LT(half, 0.5 * zero);
 }

@@ -171,9 +171,10 @@ TEST(Porosity, ABedFillingTheTankReadsItsSolidFractionUpToTheWalls) {
       hi = std::max(hi, fraction[i]);
     }
   }
-  std::printf("bed filling the tank: solid fraction %.4f - %.4f inside, up to %.4f at a wall, "
-              "%.4f in a corner; %.4f of its volume held\n", lo, hi, wall, corner,
-              held / solid_volume);
+  std::printf(
+      "bed filling the tank: solid fraction %.4f - %.4f inside, up to %.4f at a wall, "
+      "%.4f in a corner; %.4f of its volume held\n",
+      lo, hi, wall, corner, held / solid_volume);
   // Touching beads on a square lattice; the kernel sums of discrete beads read a few per cent
   // off beside a wall, and the corner's share of a radial kernel is near, not equal to, the
   // product of the two walls' shares.

@@ -69,8 +69,7 @@ fluid:
 )";
   auto fluid = solver_from<3>(text, "still_3d.yaml");
   double mass = 0.0;
-  for (std::size_t i = 0; i < fluid.particles().fluid_count; ++i)
-    mass += fluid.particles().mass[i];
+  for (std::size_t i = 0; i < fluid.particles().fluid_count; ++i) mass += fluid.particles().mass[i];
   for (int k = 0; k < 20; ++k) fluid.step(2e-3);
   const auto& f = fluid.last_stats().wall_force;
   // rho g H over the floor's area: the weight of the water above it.
