@@ -8,13 +8,13 @@
 # its release offset, and raw), the largest mean density error, and the ratio to issue 7's
 # yardstick (a WCSPH code as fast per step as our loops outside the pressure system, at 50,000
 # steps per simulated second at a = 0.1 m); appends a row to
-# bench/results/fluid_dam_break_50k.csv. Knobs:
-#   TOL          PPE tolerance, default 1e-4 (the front does not move between 1e-8 and 1e-4,
-#                docs/performance.md)
-#   CFL          fluid.cfl, default 0.25, the solver's
-#   SHIFTING     fluid.shifting, default 0: none (CFL 0.4 needs it: without, a mode along the
-#                floor near the back wall grows from t = 0.006 s and stops the run at 0.012 s)
-#   SMAGORINSKY  fluid.smagorinsky, default 0: no eddy viscosity
+# bench/results/fluid_dam_break_50k.csv. Knobs (each left out of the scene unless given, so
+# that a run without them is the solver's defaults):
+#   SOLVER, TOL  fluid.ppe.solver and .tolerance (the front does not move between 1e-8 and 1e-4
+#                with cg_amg, docs/performance.md)
+#   CFL          fluid.cfl
+#   SHIFTING     fluid.shifting
+#   SMAGORINSKY  fluid.smagorinsky (eddy viscosity)
 #   COLUMN       the column width a in m, default 0.1; 0.05715 is Martin & Moyce's 2.25 in.
 #                The tank, DX = a/160, END = 0.19 (a / 0.1 m)^0.5 s and the frames scale with
 #                it: the run is the same in T and x/a but for the viscosity's share
@@ -23,16 +23,26 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="$root/bench/results/fluid_dam_break_50k"
 mkdir -p "$out"
-tol=${TOL:-1e-4}
+tol=${TOL:-default}
+solver=${SOLVER:-default}
 threads=${THREADS:-2}
 column=${COLUMN:-0.1}
 scaled() { /usr/bin/python3 -c "print('%.6g' % ($1))"; }
 dx=${DX:-$(scaled "$column / 160")}
 end=${END:-$(scaled "0.19 * ($column / 0.1) ** 0.5")}
-cfl=${CFL:-0.25}
-shifting=${SHIFTING:-0}
-smagorinsky=${SMAGORINSKY:-0}
-name="dx${dx}_tol${tol}_cfl${cfl}_shift${shifting}_sps${smagorinsky}_t${threads}"
+cfl=${CFL:-default}
+shifting=${SHIFTING:-default}
+smagorinsky=${SMAGORINSKY:-default}
+name="dx${dx}_${solver}_tol${tol}_cfl${cfl}_shift${shifting}_sps${smagorinsky}_t${threads}"
+# The fluid keys the knobs give, one per line.
+knobs=""
+[ "$cfl" = default ] || knobs+="  cfl: $cfl"$'\n'
+[ "$shifting" = default ] || knobs+="  shifting: $shifting"$'\n'
+[ "$smagorinsky" = default ] || knobs+="  smagorinsky: $smagorinsky"$'\n'
+ppe=""
+[ "$solver" = default ] || ppe+="solver: $solver"
+[ "$tol" = default ] || ppe+="${ppe:+, }tolerance: $tol"
+[ -z "$ppe" ] || knobs+="  ppe: {$ppe}"$'\n'
 [ "$column" = 0.1 ] || name="a${column}_$name"
 cat > "$out/$name.yaml" <<YAML
 dimension: 2
@@ -43,18 +53,14 @@ geometry:
 fluid:
   executable: isph
   particle_spacing: $dx
-  cfl: $cfl
-  shifting: $shifting
-  smagorinsky: $smagorinsky
-  ppe: {solver: cg_amg, tolerance: $tol}
-  regions: [{min: [0, 0], max: [$column, $(scaled "2 * $column")]}]
+${knobs}  regions: [{min: [0, 0], max: [$column, $(scaled "2 * $column")]}]
 output: {progress: off, frame_interval: $(scaled "0.01 * ($column / 0.1) ** 0.5")}
 checkpoint: {interval: 10}
 YAML
 OMP_NUM_THREADS=$threads "$root/build/bin/cosim" "$out/$name.yaml" --output "$out/$name" \
   --overwrite >"$out/$name.log" 2>&1
 /usr/bin/python3 - "$out/$name" "$dx" "$tol" "$threads" "$root" "$cfl" "$shifting" \
-  "$smagorinsky" "$column" <<'PY'
+  "$smagorinsky" "$column" "$solver" <<'PY'
 import csv, os, sys
 import numpy as np
 run, dx, tol, threads, root, cfl, shifting, smagorinsky = (
@@ -77,7 +83,7 @@ offset = run_frames.MARTIN_MOYCE_RELEASE_OFFSET
 errors = run_frames.martin_moyce_errors(fronts, offset)
 raw = run_frames.martin_moyce_errors(fronts, 0.0)
 row = {
-    "column_m": a, "dx_m": dx, "ppe_tolerance": tol, "cfl": cfl, "shifting": shifting,
+    "column_m": a, "dx_m": dx, "ppe_solver": sys.argv[10], "ppe_tolerance": tol, "cfl": cfl, "shifting": shifting,
     "smagorinsky": smagorinsky, "threads": threads,
     "ppe_unknowns": n,
     "simulated_s": round(simulated, 4), "steps": len(m), "wall_s": round(wall, 1),
@@ -101,10 +107,10 @@ for T in ref:
     row["front_error_T%.2f_pct" % T] = round(errors[T], 1) if T in errors else ""
 for T in ref:
     row["raw_front_error_T%.2f_pct" % T] = round(raw[T], 1) if T in raw else ""
-print("dam break a = %g m, %d PPE unknowns, tolerance %s, CFL %s, shifting %s, Smagorinsky %s, "
+print("dam break a = %g m, %d PPE unknowns, solver %s, tolerance %s, CFL %s, shifting %s, Smagorinsky %s, "
       "%s threads: %.0f steps and %.0f wall s per simulated s (%.0f steps and %.2f wall s per unit "
       "of T), %.3g particle-steps/s, PPE solve %.0f %% (%.1f CG iterations)" %
-      (a, n, tol, cfl, shifting, smagorinsky, threads, row["steps_per_simulated_s"],
+      (a, n, sys.argv[10], tol, cfl, shifting, smagorinsky, threads, row["steps_per_simulated_s"],
        row["wall_s_per_simulated_s"], row["steps_per_T"], row["wall_s_per_T"],
        row["particle_steps_per_s"], 100 * row["ppe_solve_share"], row["cg_iterations_mean"]))
 print("front against Martin & Moyce (its clock less the release offset %g): " % offset +
