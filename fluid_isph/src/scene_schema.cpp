@@ -142,11 +142,13 @@ scene::Key fluid_section_schema() {
       Key::section(
           "ppe",
           {
-              Key::choice("solver",
-                          {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab", "cg_amg"})
-                  .fallback("cg_ic")
+              Key::choice("solver", {"auto", "cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab",
+                                     "cg_amg"})
+                  .fallback("auto")
                   .meaning("pressure Poisson solver: SuiteSparse direct (cholmod, "
-                           "umfpack), Eigen iterative, or CG with hypre's BoomerAMG (cg_amg)"),
+                           "umfpack), Eigen iterative, or CG with hypre's BoomerAMG (cg_amg); "
+                           "auto: cg_amg above 20,000 fluid particles where the build has "
+                           "hypre, cg_ic below (docs/performance.md)"),
               Key::number("tolerance")
                   .above(0)
                   .fallback("1e-8")

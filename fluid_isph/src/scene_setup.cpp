@@ -152,7 +152,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   s.corrected_gradient = fluid["pressure_gradient"].as<std::string>() == "corrected";
   s.extrapolated_wall_pressure = fluid["wall_pressure"].as<std::string>() == "extrapolated";
   s.half_layer_surface_pressure = fluid["surface_pressure"].as<std::string>() == "half_layer";
-  s.solver = ppe_solver_from_name(fluid["ppe"]["solver"].as<std::string>());
+  const std::string solver = fluid["ppe"]["solver"].as<std::string>();
+  if (solver != "auto") s.solver = ppe_solver_from_name(solver);
   s.solver_tolerance = fluid["ppe"]["tolerance"].as<double>();
   s.solver_max_iterations = fluid["ppe"]["max_iterations"].as<int>();
   s.solver_reuses_hierarchy = fluid["ppe"]["reuse_hierarchy"].as<bool>();
@@ -392,6 +393,13 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
     for (const auto& w : walls) speed = std::max(speed, w.velocity.norm());
     for (const auto& v : solids.velocity) speed = std::max(speed, v.norm());
     s.max_speed = speed > 0.0 ? 10.0 * speed : std::numeric_limits<double>::infinity();
+  }
+  if (solver == "auto") {
+    // Above about 20k particles the multigrid's setup pays for itself: at 51k (the dam break
+    // of bench/fluid_dam_break_50k) it steps five times faster than cg_ic, at the same
+    // tolerance (docs/performance.md).
+    const bool large = p.fluid_count > 20000 && ppe_solver_available(PpeSolverType::CgAmg);
+    s.solver = large ? PpeSolverType::CgAmg : PpeSolverType::CgIncompleteCholesky;
   }
   return IsphSolver<D>(std::move(s), std::move(p), std::move(walls));
 }
