@@ -396,8 +396,8 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
   }
   if (solver == "auto") {
     // Above about 20k particles the multigrid's setup pays for itself: at 51k (the dam break
-    // of bench/fluid_dam_break_50k) it steps five times faster than cg_ic, at the same
-    // tolerance (docs/performance.md).
+    // of bench/fluid_dam_break_50k) it steps five times faster than cg_ic over the first 0.01 s, at
+    // the same tolerance (docs/performance.md).
     const bool large = p.fluid_count > 20000 && ppe_solver_available(PpeSolverType::CgAmg);
     s.solver = large ? PpeSolverType::CgAmg : PpeSolverType::CgIncompleteCholesky;
   }

@@ -61,7 +61,7 @@ TEST(SettlingSphere, ReynoldsNumber100WithinFivePercent) {
 }
 
 // The paper's bead in water (nu = 1e-6 m^2/s): terminal speed about 0.343 m/s, Re about 930,
-// within 2 % of Schiller-Naumann (issue 5). The tank is made taller (0.145 m, the water 0.14 m
+// within 2 % of Schiller-Naumann. The tank is made taller (0.145 m, the water 0.14 m
 // deep) so that the bead falls 0.15 s at its terminal speed and still ends 12 d above the floor.
 TEST(SettlingSphere, GlassBeadInWaterWithinTwoPercent) {
   const Settling s =
