@@ -4,6 +4,7 @@ add_library(cosim_orchestrator
   src/partner_link.cpp
   src/checkpoint.cpp
   src/reporting.cpp
+  src/run_folder.cpp
   src/run.cpp)
 target_include_directories(cosim_orchestrator PUBLIC include)
 target_compile_definitions(cosim_orchestrator PRIVATE COSIM_VERSION="${PROJECT_VERSION}")

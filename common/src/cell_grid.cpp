@@ -1,7 +1,10 @@
 #include "cosim/common/cell_grid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace cosim {
 
@@ -12,9 +15,13 @@ void CellGrid<D>::build(const std::vector<Vec<D>>& points, double min_cell_size)
   if (n > 0) {
     lo = points[0];
     hi = points[0];
-    for (const auto& p : points) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!points[i].allFinite()) {
+        throw std::domain_error("cell grid: point " + std::to_string(i) +
+                                " has a coordinate that is not finite");
+      }
+      lo = lo.cwiseMin(points[i]);
+      hi = hi.cwiseMax(points[i]);
     }
   }
   cell_ = min_cell_size > 0 ? min_cell_size : 1.0;
@@ -41,7 +48,12 @@ void CellGrid<D>::build(const std::vector<Vec<D>>& points, double min_cell_size)
   for (long c = 0; c < total; ++c) start_[c + 1] += start_[c];
   sorted_.resize(n);
   std::vector<long> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_index[i]]++] = static_cast<int>(i);
+  sorted_points_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const long slot = fill[cell_index[i]]++;
+    sorted_[slot] = static_cast<int>(i);
+    sorted_points_[slot] = points[i];
+  }
 }
 
 template class CellGrid<2>;

@@ -199,6 +199,9 @@ StateReader::~StateReader() {
 bool StateReader::has(const std::string& name) const {
   return H5Lexists(file_, name.c_str(), H5P_DEFAULT) > 0;
 }
+bool StateReader::has_attribute(const std::string& attribute) const {
+  return H5Aexists(file_, attribute.c_str()) > 0;
+}
 std::vector<double> StateReader::doubles(const std::string& name) const {
   return read_dataset<double>(file_, path_, name);
 }

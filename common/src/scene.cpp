@@ -1,7 +1,9 @@
 #include "cosim/common/scene.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace cosim::scene {
@@ -17,6 +19,8 @@ std::string quote(const YAML::Node& node) {
   if (node.IsMap()) return "a section";
   return "nothing";
 }
+
+constexpr double kLargestPlainInteger = 2147483647.0;
 
 std::optional<double> to_number(const YAML::Node& node) {
   if (!node.IsScalar()) return std::nullopt;
@@ -136,6 +140,13 @@ class Validator {
         if (!number || std::floor(*number) != *number ||
             node.Scalar().find_first_of(".eE") != std::string::npos) {
           errors_.add(node.Mark(), path, "expected an integer, found " + quote(node));
+          return;
+        }
+        // A key without its own bound is read as a 32-bit integer.
+        if (!key.upper && std::abs(*number) > kLargestPlainInteger) {
+          errors_.add(node.Mark(), path,
+                      "expected an integer of at most " + std::to_string(kLargestPlainInteger) +
+                          " in size, found " + quote(node));
           return;
         }
         range(node, key, path, *number);
@@ -302,17 +313,95 @@ Scene Scene::load(const std::string& path, const Key& schema) {
   return parse(text.str(), path, schema);
 }
 
+namespace {
+
+// The length of the UTF-8 sequence that starts at text[i], 0 where none does (a stray byte, a
+// cut sequence, an overlong form, a surrogate or a code point above U+10FFFF).
+std::size_t utf8_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  const std::size_t length = c < 0x80                 ? 1
+                             : c >= 0xC2 && c <= 0xDF ? 2
+                             : (c >> 4) == 0xE        ? 3
+                             : c >= 0xF0 && c <= 0xF4 ? 4
+                                                      : 0;
+  if (length == 0 || i + length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  }
+  const unsigned char next = length > 1 ? byte(i + 1) : 0;
+  if ((c == 0xE0 && next < 0xA0) || (c == 0xED && next >= 0xA0) || (c == 0xF0 && next < 0x90) ||
+      (c == 0xF4 && next >= 0x90)) {
+    return 0;
+  }
+  return length;
+}
+
+// A scene is UTF-8 text: a stray byte, even in a comment, would pass the YAML parser and then
+// break the partners' InitRequest (its scene text is a protobuf string, which must be UTF-8).
+void check_utf8(const std::string& text, ErrorSink& errors) {
+  YAML::Mark mark;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8_length(text, i);
+    if (length == 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[i]));
+      errors.add(mark, "",
+                 std::string("byte ") + hex +
+                     " is not UTF-8 text; save the scene as UTF-8 (comments too)");
+      return;
+    }
+    mark.pos = static_cast<int>(i);
+    if (text[i] == '\n') {
+      ++mark.line;
+      mark.column = 0;
+    } else {
+      ++mark.column;
+    }
+    i += length;
+  }
+}
+
+// yaml-cpp keeps both entries of a key given twice and reads the first; a scene must not say
+// two things about one key.
+void check_duplicate_keys(const YAML::Node& node, const std::string& path, ErrorSink& errors) {
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+      const std::string full = path.empty() ? key : path + "." + key;
+      const auto [first, fresh] = first_line.emplace(key, it->first.Mark().line + 1);
+      if (!fresh) {
+        errors.add(it->first.Mark(), full,
+                   "is given twice (first at line " + std::to_string(first->second) +
+                       "); give each key once");
+      }
+      check_duplicate_keys(it->second, full, errors);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      check_duplicate_keys(node[i], path + "[" + std::to_string(i) + "]", errors);
+    }
+  }
+}
+
+}  // namespace
+
 Scene Scene::parse(const std::string& text, const std::string& path, const Key& schema) {
   ErrorSink errors(path);
   Scene scene;
   scene.path_ = path;
   scene.text_ = text;
+  check_utf8(text, errors);
+  if (!errors.empty()) throw SceneError(errors.issues());
   try {
     scene.root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     errors.add(e.mark, "", "not valid YAML: " + e.msg);
     throw SceneError(errors.issues());
   }
+  check_duplicate_keys(scene.root_, "", errors);
+  if (!errors.empty()) throw SceneError(errors.issues());
   if (!scene.root_.IsMap()) {
     errors.add(scene.root_.Mark(), "", "a scene is a YAML map of sections; found something else");
     throw SceneError(errors.issues());

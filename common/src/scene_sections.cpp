@@ -1,5 +1,8 @@
 #include "cosim/common/scene_sections.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+
 #include "cosim/common/scene.hpp"
 
 namespace cosim::scene {
@@ -145,18 +148,30 @@ Key coupling_section() {
                  Key::integer("subcycles")
                      .fallback("0")
                      .at_least(0)
+                     .at_most(1000000)  // protocol::kMaxSubcycles
                      .meaning(
                          "solid steps per coupling step; 0 derives them from the solid's stable "
                          "step"),
                  Key::integer("max_message_bytes")
                      .fallback("2147483648")
                      .above(0)
+                     .at_most(4294967296.0)
                      .meaning("largest message accepted; larger ones are refused"),
              })
       .meaning("How the partners are connected and kept in step.")
       .checked([](const YAML::Node& node, const std::string& path, ErrorSink& errors) {
         const std::string address = node["address"].as<std::string>();
-        const bool loopback = address == "127.0.0.1" || address == "localhost" || address == "::1";
+        // ZeroMQ binds an interface's IPv4 address; a host name or an IPv6 address would pass
+        // here and fail only when the socket is bound.
+        in_addr parsed{};
+        if (address != "localhost" && inet_pton(AF_INET, address.c_str(), &parsed) != 1) {
+          errors.add(node["address"].Mark(), path + ".address",
+                     "'" + address +
+                         "' is not an IPv4 address; give one (127.0.0.1 for loopback, 0.0.0.0 "
+                         "for every interface with curve) or localhost");
+          return;
+        }
+        const bool loopback = address == "localhost" || address.rfind("127.", 0) == 0;
         if (node["transport"].as<std::string>() == "tcp" && !loopback) {
           errors.add(node["address"].Mark(), path + ".address",
                      "'" + address +

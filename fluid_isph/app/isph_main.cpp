@@ -10,6 +10,7 @@
 #include "cosim/isph/scene_schema.hpp"
 #include "cosim/isph/scene_setup.hpp"
 #include "cosim/protocol/session_partner.hpp"
+#include "cosim/protocol/validate.hpp"
 
 namespace cosim::isph {
 namespace {
@@ -96,6 +97,7 @@ class SessionD : public protocol::PartnerSession {
   }
 
   v1::AdvanceReply advance(const v1::AdvanceRequest& request) override {
+    protocol::validate_advance_request(request, D);
     take_solids(request.solids());
     const auto start = std::chrono::steady_clock::now();
     const IsphPhaseSeconds before = solver_.phase_seconds();
@@ -154,7 +156,7 @@ class SessionD : public protocol::PartnerSession {
     }
     v1::RestoreReply reply;
     reply.set_step(request.step());
-    reply.set_time(request.time());
+    reply.set_time(solver_.time());  // the file's own time: cosim checks it against the manifest
     reply.set_max_stable_dt(solver_.stable_dt());
     return reply;
   }
@@ -224,6 +226,8 @@ std::unique_ptr<protocol::PartnerSession> make_session(const v1::InitRequest& re
     const auto scene = scene::Scene::parse(
         request.scene_yaml(), request.scene_path(),
         scene::scene_schema(fluid_section_schema(), scene::unchecked_section("solid")));
+    protocol::validate_solid_state_or_none(request.solids(),
+                                           static_cast<unsigned>(scene.dimension()));
     if (scene.dimension() == 2) return std::make_unique<SessionD<2>>(scene, request.solids());
     return std::make_unique<SessionD<3>>(scene, request.solids());
   } catch (const scene::SceneError& e) {

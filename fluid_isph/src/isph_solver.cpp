@@ -248,9 +248,9 @@ void IsphSolver<D>::find_neighbours() {
   auto visit = [&](std::size_t i, auto&& use) {
     if (p_.is_dummy(i)) return;
     const Vec<D> xi = p_.position[i];
-    grid_.for_each_near(xi, [&](int j) {
+    grid_.for_each_near_point(xi, [&](int j, const Vec<D>& xj) {
       if (static_cast<std::size_t>(j) == i) return;
-      const Vec<D> r = xi - p_.position[j];
+      const Vec<D> r = xi - xj;
       const double r2 = r.squaredNorm();
       const double reach =
           adaptive ? support_per_h * 0.5 * (smoothing_[i] + smoothing_[static_cast<std::size_t>(j)])
@@ -1155,35 +1155,47 @@ void IsphSolver<D>::sum_wall_forces() {
 
 template <int D>
 void IsphSolver<D>::check_state() const {
-  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
-    const char* what = !p_.position[i].allFinite()      ? "position"
-                       : !p_.velocity[i].allFinite()    ? "velocity"
-                       : !std::isfinite(p_.pressure[i]) ? "pressure"
-                                                        : nullptr;
-    std::ostringstream text;
-    if (what) {
-      text << "fluid particle id " << p_.id[i] << ": " << what << " is not finite at step "
-           << steps_ << " (t = " << time_ << " s); likely cause: a time step above the CFL limit";
-      throw IsphError(text.str());
-    }
-    const double speed = p_.velocity[i].norm() / p_.porosity[i];
-    if (speed > s_.max_speed) {
-      text << "fluid particle id " << p_.id[i] << ": speed " << speed << " m/s at step " << steps_
-           << " (t = " << time_ << " s), position " << to_string<D>(p_.position[i])
-           << ", exceeds the bound " << s_.max_speed << " m/s (fluid.max_speed)"
-           << "; likely cause: a particle squeezed against a wall or shot out of a splash by "
-           << "the density relaxation (fluid.relaxation: " << s_.relaxation << ")";
-      throw IsphError(text.str());
-    }
+  // A cheap scan first: the message is only built for the particle that fails.
+  const auto bad = [&](std::size_t i) {
     const Vec<D>& x = p_.position[i];
-    if ((x.array() < s_.domain_lo.array()).any() || (x.array() > s_.domain_hi.array()).any()) {
-      text << "fluid particle id " << p_.id[i] << " left the tank at step " << steps_
-           << " (t = " << time_ << " s), position " << to_string<D>(x) << ", velocity "
-           << to_string<D>(p_.velocity[i])
-           << "; likely cause: a step too large for the wall layers to stop it";
-      throw IsphError(text.str());
-    }
+    return !x.allFinite() || !p_.velocity[i].allFinite() || !std::isfinite(p_.pressure[i]) ||
+           p_.velocity[i].norm() / p_.porosity[i] > s_.max_speed ||
+           (x.array() < s_.domain_lo.array()).any() || (x.array() > s_.domain_hi.array()).any();
+  };
+  std::size_t first_bad = p_.fluid_count;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    if (bad(i)) first_bad = std::min(first_bad, i);
   }
+  if (first_bad < p_.fluid_count) throw IsphError(state_failure(first_bad));
+}
+
+template <int D>
+std::string IsphSolver<D>::state_failure(std::size_t i) const {
+  std::ostringstream text;
+  const char* what = !p_.position[i].allFinite()      ? "position"
+                     : !p_.velocity[i].allFinite()    ? "velocity"
+                     : !std::isfinite(p_.pressure[i]) ? "pressure"
+                                                      : nullptr;
+  if (what) {
+    text << "fluid particle id " << p_.id[i] << ": " << what << " is not finite at step " << steps_
+         << " (t = " << time_ << " s); likely cause: a time step above the CFL limit";
+    return text.str();
+  }
+  const double speed = p_.velocity[i].norm() / p_.porosity[i];
+  if (speed > s_.max_speed) {
+    text << "fluid particle id " << p_.id[i] << ": speed " << speed << " m/s at step " << steps_
+         << " (t = " << time_ << " s), position " << to_string<D>(p_.position[i])
+         << ", exceeds the bound " << s_.max_speed << " m/s (fluid.max_speed)"
+         << "; likely cause: a particle squeezed against a wall or shot out of a splash by "
+         << "the density relaxation (fluid.relaxation: " << s_.relaxation << ")";
+    return text.str();
+  }
+  text << "fluid particle id " << p_.id[i] << " left the tank at step " << steps_
+       << " (t = " << time_ << " s), position " << to_string<D>(p_.position[i]) << ", velocity "
+       << to_string<D>(p_.velocity[i])
+       << "; likely cause: a step too large for the wall layers to stop it";
+  return text.str();
 }
 
 template <int D>
@@ -1247,8 +1259,8 @@ void IsphSolver<D>::step(double dt) {
   correct(dt);
   sum_wall_forces();
   ++steps_;
-  seconds_.other += since(t0);
   check_state();
+  seconds_.other += since(t0);
 }
 
 namespace {

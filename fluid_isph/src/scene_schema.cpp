@@ -151,7 +151,7 @@ scene::Key fluid_section_schema() {
                            "hypre, cg_ic below (docs/performance.md)"),
               Key::number("tolerance")
                   .above(0)
-                  .fallback("1e-8")
+                  .fallback("1e-4")
                   .meaning("relative residual of iterative solvers"),
               Key::integer("max_iterations")
                   .at_least(1)

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <random>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace cosim::isph {
 namespace {
@@ -118,6 +121,45 @@ std::vector<double> fraction_kept(const IsphSettings<D>& s, const Kernel<D>& ker
 
 }  // namespace
 
+namespace {
+
+// Refuses, before anything is allocated, a resolution whose particles would not fit in this
+// machine's memory (a mistyped spacing once ended in std::bad_alloc). The estimate counts the
+// regions' lattices and a box of wall layers around the tank, at the bytes per particle of a
+// step (neighbour lists and the pressure matrix dominate: about 30 neighbours in 2D, 100 in
+// 3D).
+template <int D>
+void check_particle_budget(const scene::Scene& scene, const YAML::Node& fluid, const Vec<D>& lo,
+                           const Vec<D>& hi, double dx, int layers) {
+  double fluid_count = 0.0;
+  for (const auto& region : fluid["regions"]) {
+    const Vec<D> a = scene::as_vec<D>(region["min"]), b = scene::as_vec<D>(region["max"]);
+    double n = 1.0;
+    for (int k = 0; k < D; ++k) n *= std::max(0.0, (b(k) - a(k)) / dx) + 1.0;
+    fluid_count += n;
+  }
+  double box = 1.0, inside = 1.0;
+  for (int k = 0; k < D; ++k) {
+    box *= (hi(k) - lo(k)) / dx + 1.0 + 2.0 * layers;
+    inside *= (hi(k) - lo(k)) / dx + 1.0;
+  }
+  const double particles = fluid_count + (box - inside);
+  const double bytes = particles * (D == 2 ? 2.5e3 : 1.0e4);
+  const double memory =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (memory > 0.0 && bytes > 0.8 * memory) {
+    std::ostringstream text;
+    text << std::setprecision(3) << "at a spacing of " << dx << " m the scene needs about "
+         << particles << " particles (" << fluid_count << " of water, " << box - inside
+         << " in the walls), about " << bytes / 1073741824.0 << " GiB, more than 80 % of this "
+         << "machine's " << memory / 1073741824.0 << " GiB; choose a coarser spacing";
+    throw IsphError(scene.location(fluid["particle_spacing"], "fluid.particle_spacing") +
+                    text.str());
+  }
+}
+
+}  // namespace
+
 template <int D>
 IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& solids) {
   const YAML::Node fluid = scene.root()["fluid"];
@@ -179,6 +221,7 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
                     "combination of them); split the zones so that fewer overlap");
   }
   const int layers = fluid["boundary_layers"].as<int>();
+  check_particle_budget<D>(scene, fluid, lo, hi, dx, layers);
   s.tank_lo = lo;
   s.tank_hi = hi;
   s.domain_lo = lo.array() - layers * dx;

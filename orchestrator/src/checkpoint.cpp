@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -99,7 +100,13 @@ Manifest read_manifest(const std::string& path) {
                             root["format"].as<std::string>() + "', expected '" + kFormat + "'");
     }
     m.step = need(root, "step").as<std::uint64_t>();
-    m.time = std::strtod(need(root, "time").as<std::string>().c_str(), nullptr);
+    const std::string time_text = need(root, "time").as<std::string>();
+    char* end = nullptr;
+    m.time = std::strtod(time_text.c_str(), &end);
+    if (end == time_text.c_str() || *end != '\0' || !std::isfinite(m.time) || m.time < 0.0) {
+      throw CheckpointError("checkpoint manifest '" + path + "' has time '" + time_text +
+                            "'; expected a finite, non-negative number of seconds");
+    }
     m.scene_path =
         (fs::path(folder) / need(root, "scene").as<std::string>()).lexically_normal().string();
     m.scene_checksum = need(root, "scene_checksum").as<std::string>();
@@ -140,6 +147,8 @@ Manifest read_manifest(const std::string& path) {
 
 std::string write_coupling_data(const std::string& path, const CouplingData& d) {
   io::StateWriter file(path);
+  if (d.step) file.attribute("step", static_cast<std::int64_t>(*d.step));
+  if (d.time) file.attribute("time", *d.time);
   file.attribute("fluid_max_dt", d.fluid_max_dt);
   file.attribute("solid_max_dt", d.solid_max_dt);
   file.attribute("time_compensation", d.time_compensation);
@@ -168,6 +177,8 @@ std::string write_coupling_data(const std::string& path, const CouplingData& d) 
 CouplingData read_coupling_data(const std::string& path, const std::string& checksum) {
   io::StateReader file(path, checksum);
   CouplingData d;
+  if (file.has_attribute("step")) d.step = static_cast<std::uint64_t>(file.integer("step"));
+  if (file.has_attribute("time")) d.time = file.number("time");
   d.fluid_max_dt = file.number("fluid_max_dt");
   d.solid_max_dt = file.number("solid_max_dt");
   d.time_compensation = file.number("time_compensation");

@@ -1,7 +1,11 @@
 #include "cosim/orchestrator/partner_link.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <sstream>
+
+#include <spdlog/spdlog.h>
 
 namespace cosim::orchestrator {
 
@@ -35,27 +39,57 @@ void PartnerLink::fault(const std::string& what_happened) {
   throw PartnerFault(describe() + " " + what_happened + where());
 }
 
+void PartnerLink::check_alive() {
+  if (!finished_ && process_.has_exited()) fault(process_.exit_description());
+}
+
+void PartnerLink::watch() {
+  check_alive();
+  if (sibling_) sibling_->check_alive();
+  if (!signals_ || signals_->load() == 0) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!signal_seen_) signal_seen_ = now;
+  if (signals_->load() > 1 || now - *signal_seen_ > kSignalGrace) {
+    throw RunInterrupted(describe() + " had not answered" + where() + " within " +
+                         std::to_string(kSignalGrace.count()) +
+                         " s of the stop signal: the run stops without a new checkpoint");
+  }
+}
+
+void PartnerLink::invalid_data(const std::string& detail) {
+  fault("sent invalid coupling data: " + detail);
+}
+
+double PartnerLink::checked_stable_dt(double max_stable_dt) {
+  if (!(max_stable_dt > 0.0)) {
+    std::ostringstream text;
+    text << "max_stable_dt is " << max_stable_dt << " s; it must be positive (+inf for no limit)";
+    invalid_data(text.str());
+  }
+  return max_stable_dt;
+}
+
 void PartnerLink::handshake(const std::string& session_token) {
-  const auto hello = await(v1::Envelope::kHello, "Hello");
+  channel_.on_foreign_message([this](std::uint64_t dropped) {
+    spdlog::warn(
+        "{}: dropped a message from another connection on its coupling socket ({} so "
+        "far); only the partner that presented the session token is read",
+        describe(), dropped);
+  });
+  const v1::Envelope hello = await_hello(session_token);
+  // The token is this run's: the speaker is the partner, and the only one heard from now on.
+  channel_.admit_last_sender();
   const auto& h = hello.hello();
   if (!h.code_name().empty()) code_name_ = h.code_name();
   code_version_ = h.code_version();
   auto refuse = [&](v1::Error::Code code, const std::string& text) {
-    try {
-      channel_.send(protocol::make_error(code, "cosim refused the connection: " + text),
-                    std::chrono::seconds(1));
-    } catch (const std::exception&) {
-      // The partner is gone already; the fault below says what matters.
-    }
+    send_refusal(code, text);
     fault("was refused at Hello: " + text);
   };
   if (h.protocol_version() != protocol::kProtocolVersion) {
     refuse(v1::Error::CODE_VERSION_MISMATCH,
            "it speaks protocol version " + std::to_string(h.protocol_version()) +
                ", cosim speaks " + std::to_string(protocol::kProtocolVersion));
-  }
-  if (h.session_token() != session_token) {
-    refuse(v1::Error::CODE_BAD_TOKEN, "its session token does not match this run's");
   }
   if (h.role() != role_) {
     refuse(v1::Error::CODE_UNEXPECTED, "it announced role '" + protocol::role_name(h.role()) +
@@ -66,6 +100,56 @@ void PartnerLink::handshake(const std::string& session_token) {
   welcome.mutable_welcome()->set_protocol_version(protocol::kProtocolVersion);
   welcome.mutable_welcome()->set_orchestrator_version(COSIM_VERSION);
   send(std::move(welcome));
+}
+
+v1::Envelope PartnerLink::await_hello(const std::string& session_token) {
+  // Until a Hello carries this run's token, any local process may be the one speaking: what it
+  // sends is refused or ignored, never fatal. The partner's own process is watched meanwhile,
+  // and what the last refusal said is part of the fault if it exits or stays silent.
+  const auto deadline = std::chrono::steady_clock::now() + timeout_;
+  std::string refused;
+  while (true) {
+    const std::string context =
+        refused.empty() ? "" : " (before that, cosim refused " + refused + ")";
+    const auto left = std::max(std::chrono::milliseconds(0),
+                               std::chrono::duration_cast<std::chrono::milliseconds>(
+                                   deadline - std::chrono::steady_clock::now()));
+    std::optional<v1::Envelope> message;
+    try {
+      message = channel_.receive(left, [&] {
+        if (process_.has_exited()) fault(process_.exit_description() + context);
+        watch();
+      });
+    } catch (const ProtocolError& e) {
+      refused = std::string("a message that does not decode: ") + e.what();
+      spdlog::warn("{}: ignored {} on its coupling socket", describe(), refused);
+      continue;
+    }
+    if (!message) {
+      if (process_.has_exited()) fault(process_.exit_description() + context);
+      std::ostringstream text;
+      text << "sent no Hello within " << timeout_.count() / 1000.0 << " s (coupling.timeout)"
+           << context;
+      fault(text.str());
+    }
+    if (message->has_hello() && message->hello().session_token() == session_token) {
+      return *message;
+    }
+    refused = message->has_hello()
+                  ? std::string("a Hello whose session token does not match this run's")
+                  : "a '" + protocol::body_name(*message) + "' message before any Hello";
+    spdlog::warn("{}: a connection on its coupling socket sent {}; refused", describe(), refused);
+    send_refusal(v1::Error::CODE_BAD_TOKEN, refused);
+  }
+}
+
+void PartnerLink::send_refusal(v1::Error::Code code, const std::string& text) {
+  try {
+    channel_.send(protocol::make_error(code, "cosim refused the connection: " + text),
+                  std::chrono::seconds(1));
+  } catch (const std::exception&) {
+    // The sender is gone already; what matters is said by the caller.
+  }
 }
 
 void PartnerLink::send(v1::Envelope request) {
@@ -84,9 +168,7 @@ void PartnerLink::send(v1::Envelope request) {
 v1::Envelope PartnerLink::await(v1::Envelope::BodyCase expected, const std::string& what) {
   std::optional<v1::Envelope> reply;
   try {
-    reply = channel_.receive(timeout_, [this] {
-      if (process_.has_exited()) fault(process_.exit_description());
-    });
+    reply = channel_.receive(timeout_, [this] { watch(); });
   } catch (const ProtocolError& e) {
     fault(std::string("sent a message cosim cannot read: ") + e.what());
   }
@@ -116,6 +198,7 @@ v1::Envelope PartnerLink::request(v1::Envelope request, v1::Envelope::BodyCase e
 
 void PartnerLink::shutdown(const std::string& reason) {
   in_step_ = false;
+  finished_ = true;
   v1::Envelope message;
   message.mutable_shutdown()->set_reason(reason);
   try {
@@ -128,6 +211,7 @@ void PartnerLink::shutdown(const std::string& reason) {
 }
 
 void PartnerLink::abort(const std::string& reason) {
+  finished_ = true;
   if (!process_.has_exited()) {
     try {
       channel_.send(

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <atomic>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,7 @@
 #include "cosim/orchestrator/checkpoint.hpp"
 #include "cosim/orchestrator/partner_link.hpp"
 #include "cosim/orchestrator/reporting.hpp"
+#include "cosim/orchestrator/run_folder.hpp"
 #include "cosim/protocol/validate.hpp"
 
 namespace cosim::orchestrator {
@@ -38,10 +40,13 @@ scene::Key full_scene_schema() {
 
 namespace {
 
-// Set from the signal handler: the loop finishes the step, checkpoints and stops.
+// Set from the signal handler: the loop finishes the step, checkpoints and stops; a wait on a
+// partner that does not answer ends (PartnerLink::watch_signals).
 std::atomic<int> pending_signal{0};
+std::atomic<int> stop_signals{0};
 extern "C" void on_stop_signal(int signal_number) {
   pending_signal = signal_number;
+  stop_signals.fetch_add(1);
 }
 
 double seconds_since(Clock::time_point start) {
@@ -131,12 +136,19 @@ class Coupler {
 
   ~Coupler() { abort_partners("the orchestrator is stopping"); }
 
+  // Each checkpoint adds the files written so far to the folder's record.
+  void record_files_into(RunFolder* folder) { folder_ = folder; }
+
   void start_partners() {
     for (const char* role : {"solid", "fluid"}) {
       if (scene_.has(role))
         start_partner(role);
       else
         spdlog::info("no '{}' section in the scene: no {} process is started", role, role);
+    }
+    if (fluid_ && solid_) {
+      fluid_->watch_also(&*solid_);
+      solid_->watch_also(&*fluid_);
     }
     for (auto* link : links()) link->handshake(token_);
     for (auto* link : links()) {
@@ -151,8 +163,10 @@ class Coupler {
       auto request = init_request("solid");
       const auto reply = solid_->request(std::move(request), v1::Envelope::kInitReply, "Init");
       solids_ = reply.init_reply().solids();
-      protocol::validate_solid_state(solids_, static_cast<unsigned>(scene_.dimension()));
-      solid_dt_ = reply.init_reply().max_stable_dt();
+      checked(*solid_, [&] {
+        protocol::validate_solid_state(solids_, static_cast<unsigned>(scene_.dimension()));
+      });
+      solid_dt_ = solid_->checked_stable_dt(reply.init_reply().max_stable_dt());
       spdlog::info("solid: {} particles; active terms: {}", reply.init_reply().particle_count(),
                    join(reply.init_reply().active_terms()));
     } else {
@@ -163,8 +177,8 @@ class Coupler {
       *request.mutable_init()->mutable_solids() = solids_;
       const auto reply = fluid_->request(std::move(request), v1::Envelope::kInitReply, "Init");
       forces_ = reply.init_reply().forces();
-      protocol::validate_solid_forces(forces_, solids_);
-      fluid_dt_ = reply.init_reply().max_stable_dt();
+      checked(*fluid_, [&] { protocol::validate_solid_forces(forces_, solids_); });
+      fluid_dt_ = fluid_->checked_stable_dt(reply.init_reply().max_stable_dt());
       spdlog::info("fluid: {} particles; active terms: {}", reply.init_reply().particle_count(),
                    join(reply.init_reply().active_terms()));
     } else {
@@ -183,6 +197,15 @@ class Coupler {
     }
     const CouplingData data =
         read_coupling_data(manifest.coupling.path, manifest.coupling.checksum);
+    // The manifest is a text file anyone can edit: its step and time must be those of the
+    // files it names (cosim's own coupling data exactly, each partner's to 1e-9).
+    if ((data.step && *data.step != manifest.step) || (data.time && *data.time != manifest.time)) {
+      throw CheckpointError(fmt::format(
+          "the manifest says step {} at t = {} s, but its coupling data '{}' were written at step "
+          "{} at t = {} s: the manifest was edited or belongs to another checkpoint",
+          manifest.step, manifest.time, manifest.coupling.path,
+          data.step ? std::to_string(*data.step) : "?", data.time ? *data.time : manifest.time));
+    }
     for (auto* link : links()) {
       const auto& file = manifest.partners.at(protocol::role_name(link->role()));
       v1::Envelope request;
@@ -192,6 +215,16 @@ class Coupler {
       r->set_step(manifest.step);
       r->set_time(manifest.time);
       const auto reply = link->request(std::move(request), v1::Envelope::kRestoreReply, "Restore");
+      const auto& restored = reply.restore_reply();
+      if (restored.step() != manifest.step || !(std::abs(restored.time() - manifest.time) <=
+                                                1e-9 * std::max(1.0, std::abs(manifest.time)))) {
+        throw CheckpointError(fmt::format(
+            "{} restored '{}' to step {} at t = {} s, but the manifest says step {} at t = {} s: "
+            "the file belongs to another checkpoint",
+            link->describe(), file.path, restored.step(), restored.time(), manifest.step,
+            manifest.time));
+      }
+      link->checked_stable_dt(restored.max_stable_dt());
       if (link->role() == v1::ROLE_SOLID && !google::protobuf::util::MessageDifferencer::Equals(
                                                 reply.restore_reply().solids(), data.solids)) {
         throw CheckpointError("the solid state restored by " + link->describe() + " from '" +
@@ -199,12 +232,15 @@ class Coupler {
                               manifest.coupling.path + "'");
       }
     }
-    // Checkpoints after this one belong to the part of the run that is being redone.
+    // Checkpoints after this one belong to the part of the run that is being redone; they are
+    // deleted once the resumed run has written a checkpoint of its own, so that a resumed run
+    // that stops at once loses none.
     for (const auto& entry : fs::directory_iterator(checkpoints_dir_)) {
       const std::string name = entry.path().filename().string();
-      if (entry.is_directory() && name.rfind("step_", 0) == 0 &&
+      if (entry.is_directory() && name.size() == 14 && name.rfind("step_", 0) == 0 &&
+          name.find_first_not_of("0123456789", 5) == std::string::npos &&
           std::stoull(name.substr(5)) > manifest.step) {
-        fs::remove_all(entry.path());
+        superseded_.push_back(entry.path().string());
       }
     }
     solids_ = data.solids;
@@ -285,8 +321,10 @@ class Coupler {
     } else {
       const int base_port = coupling["port"].as<int>();
       const int port = base_port == 0 ? 0 : base_port + (role == "solid" ? 1 : 0);
-      bind_address = "tcp://" + coupling["address"].as<std::string>() + ":" +
-                     (port == 0 ? std::string("*") : std::to_string(port));
+      std::string address = coupling["address"].as<std::string>();
+      if (address == "localhost") address = "127.0.0.1";  // ZeroMQ binds addresses, not names
+      bind_address =
+          "tcp://" + address + ":" + (port == 0 ? std::string("*") : std::to_string(port));
       if (transport == "curve") {
         server = protocol::CurveServerConfig{protocol::generate_curve_keypair(), ""};
         const auto client = protocol::generate_curve_keypair();
@@ -322,6 +360,7 @@ class Coupler {
     auto& slot = role == "fluid" ? fluid_ : solid_;
     slot.emplace(role == "fluid" ? v1::ROLE_FLUID : v1::ROLE_SOLID, program, std::move(channel),
                  std::move(process), timeout_);
+    slot->watch_signals(&stop_signals);
   }
 
   v1::Envelope init_request(const std::string& role) const {
@@ -373,10 +412,27 @@ class Coupler {
     return dt;
   }
 
-  std::uint32_t choose_subcycles(double dt) const {
+  std::uint32_t choose_subcycles(double dt) {
     if (fixed_subcycles_ > 0) return fixed_subcycles_;
-    if (!std::isfinite(solid_dt_) || solid_dt_ <= 0) return 1;
-    return static_cast<std::uint32_t>(std::max(1.0, std::ceil(dt / solid_dt_ * (1.0 - 1e-12))));
+    if (!std::isfinite(solid_dt_)) return 1;  // positive: checked_stable_dt
+    const double needed = std::max(1.0, std::ceil(dt / solid_dt_ * (1.0 - 1e-12)));
+    if (needed > protocol::kMaxSubcycles) {
+      solid_->invalid_data(fmt::format(
+          "max_stable_dt is {:.6g} s: {:.6g} subcycles of the coupling step {:.6g} s, above the "
+          "{} a step may have",
+          solid_dt_, needed, dt, protocol::kMaxSubcycles));
+    }
+    return static_cast<std::uint32_t>(needed);
+  }
+
+  // Runs a check of a partner's data; a ProtocolError becomes a fault that names the partner.
+  template <typename Check>
+  static void checked(PartnerLink& link, Check&& check) {
+    try {
+      check();
+    } catch (const protocol::ProtocolError& e) {
+      link.invalid_data(e.what());
+    }
   }
 
   // Says when the step adapts to the partners' stability limits: the first time the fluid's
@@ -391,16 +447,17 @@ class Coupler {
           step_, time_, dt, dt_max_);
       logged_dt_ = dt;
     } else if (!cut && logged_dt_ > 0.0) {
-      spdlog::info("step {} (t = {:.6g} s): coupling step back to time.dt = {:.4g} s", step_,
-                   time_, dt_max_);
+      spdlog::info("step {} (t = {:.6g} s): coupling step back to time.dt = {:.4g} s", step_, time_,
+                   dt_max_);
       logged_dt_ = 0.0;
     }
     if (solid_ && fixed_subcycles_ == 0 && subcycles > 1 &&
         (logged_subcycles_ == 0 || subcycles >= 2 * logged_subcycles_ ||
          2 * subcycles <= logged_subcycles_)) {
-      spdlog::info("step {} (t = {:.6g} s): {} DEM substeps per coupling step (solid stable step "
-                   "{:.4g} s)",
-                   step_, time_, subcycles, solid_dt_);
+      spdlog::info(
+          "step {} (t = {:.6g} s): {} DEM substeps per coupling step (solid stable step "
+          "{:.4g} s)",
+          step_, time_, subcycles, solid_dt_);
       logged_subcycles_ = subcycles;
     }
   }
@@ -429,7 +486,10 @@ class Coupler {
     };
     auto fluid_answer = [&] {
       fluid_reply = fluid_->await(v1::Envelope::kAdvanceReply, "Advance").advance_reply();
-      protocol::validate_solid_forces(fluid_reply->forces(), solids_);
+      checked(*fluid_, [&] {
+        protocol::validate_advance_reply(*fluid_reply, step_, time_ + dt);
+        protocol::validate_solid_forces(fluid_reply->forces(), solids_);
+      });
     };
     auto solid_request = [&](const v1::SolidForces& forces) {
       v1::Envelope r = request;
@@ -438,38 +498,37 @@ class Coupler {
     };
     auto solid_answer = [&] {
       solid_reply = solid_->await(v1::Envelope::kAdvanceReply, "Advance").advance_reply();
-      protocol::validate_solid_state(solid_reply->solids(),
-                                     static_cast<unsigned>(scene_.dimension()));
+      checked(*solid_, [&] {
+        protocol::validate_advance_reply(*solid_reply, step_, time_ + dt);
+        protocol::validate_solid_state(solid_reply->solids(),
+                                       static_cast<unsigned>(scene_.dimension()));
+        protocol::validate_same_solids(solid_reply->solids(), solids_);
+      });
     };
-    try {
-      if (parallel_) {
-        // Both at once; the solid uses the forces of the previous step.
-        if (fluid_) fluid_request();
-        if (solid_) solid_request(forces_);
-        if (fluid_) fluid_answer();
-        if (solid_) solid_answer();
-      } else {
-        if (fluid_) {
-          fluid_request();
-          fluid_answer();
-        }
-        if (solid_) {
-          solid_request(fluid_ ? fluid_reply->forces() : forces_);
-          solid_answer();
-        }
+    if (parallel_) {
+      // Both at once; the solid uses the forces of the previous step.
+      if (fluid_) fluid_request();
+      if (solid_) solid_request(forces_);
+      if (fluid_) fluid_answer();
+      if (solid_) solid_answer();
+    } else {
+      if (fluid_) {
+        fluid_request();
+        fluid_answer();
       }
-    } catch (const protocol::ProtocolError& e) {
-      throw PartnerFault(std::string("a partner sent invalid coupling data at step ") +
-                         std::to_string(step_) + ": " + e.what());
+      if (solid_) {
+        solid_request(fluid_ ? fluid_reply->forces() : forces_);
+        solid_answer();
+      }
     }
     if (fluid_reply) {
       forces_ = fluid_reply->forces();
-      fluid_dt_ = fluid_reply->max_stable_dt();
+      fluid_dt_ = fluid_->checked_stable_dt(fluid_reply->max_stable_dt());
       timings.fluid = fluid_reply->compute_seconds();
     }
     if (solid_reply) {
       solids_ = solid_reply->solids();
-      solid_dt_ = solid_reply->max_stable_dt();
+      solid_dt_ = solid_->checked_stable_dt(solid_reply->max_stable_dt());
       timings.solid = solid_reply->compute_seconds();
       if (!fluid_) forces_ = zero_forces(solids_);
     }
@@ -520,12 +579,24 @@ class Coupler {
       manifest.partners[protocol::role_name(link->role())] = {reply.path(), reply.checksum(),
                                                               link->code_name()};
     }
-    CouplingData data{fluid_dt_, solid_dt_, time_compensation_, solids_, forces_};
+    CouplingData data;
+    data.step = step_;
+    data.time = time_;
+    data.fluid_max_dt = fluid_dt_;
+    data.solid_max_dt = solid_dt_;
+    data.time_compensation = time_compensation_;
+    data.solids = solids_;
+    data.forces = forces_;
     manifest.coupling.path = fs::absolute(folder + "/coupling.h5").string();
     manifest.coupling.checksum = write_coupling_data(manifest.coupling.path, data);
     write_manifest(manifest, folder);
     // latest.yaml is written last: it only ever names a complete checkpoint.
     write_manifest(manifest, checkpoints_dir_, "latest.yaml");
+    for (const auto& old : superseded_) {
+      if (fs::path(old) != fs::path(folder)) fs::remove_all(old);
+    }
+    superseded_.clear();
+    if (folder_) folder_->record_new_files();
     spdlog::info("checkpoint at step {} (t = {} s): {}/manifest.yaml", step_, time_, folder);
     prune_checkpoints();
   }
@@ -549,6 +620,8 @@ class Coupler {
   std::string token_;
   PrivateFolder private_;
   std::optional<PartnerLink> fluid_, solid_;
+  RunFolder* folder_ = nullptr;
+  std::vector<std::string> superseded_;  // checkpoints after the one restored
   v1::SolidState solids_;
   v1::SolidForces forces_;
   double fluid_dt_ = std::numeric_limits<double>::infinity();
@@ -597,6 +670,76 @@ int run(const RunOptions& options) {
 }
 
 namespace {
+
+// Why the files of a run could not be written under `run_dir` (empty when they can): a path
+// too long for the file system would otherwise fail at the first checkpoint, mid-run.
+std::string unusable_run_folder(const std::string& run_dir) {
+  // The longest path a run writes below its folder.
+  constexpr std::size_t kDeepest = sizeof("/checkpoints/step_000000000/coupling.h5.partial");
+  const fs::path absolute = fs::absolute(run_dir);
+  for (const auto& part : absolute) {
+    if (part.string().size() > NAME_MAX) {
+      return "has a name of " + std::to_string(part.string().size()) +
+             " characters, more than the file system's " + std::to_string(NAME_MAX);
+    }
+  }
+  if (absolute.string().size() + kDeepest > PATH_MAX) {
+    return "is " + std::to_string(absolute.string().size()) +
+           " characters long: its files would pass the file system's limit of " +
+           std::to_string(PATH_MAX);
+  }
+  return "";
+}
+
+// A previous run's output is never mixed with a new one, nor deleted unless asked, and a file
+// this program did not write is never deleted. Returns an exit code when the run is refused.
+int prepare_fresh_run(RunFolder& folder, const std::string& scene_path, bool overwrite) {
+  const std::string& run_dir = folder.path();
+  if (folder.holds_resumable_run() && !overwrite) {
+    spdlog::error(
+        "run folder '{}' holds a previous run: resume it with --restart {}/checkpoints/"
+        "latest.yaml, choose another folder with --output, or replace it with --overwrite",
+        run_dir, run_dir);
+    return kRunBadScene;
+  }
+  if (folder.holds_previous_run() || folder.holds_resumable_run()) {
+    if (!folder.holds_resumable_run()) {
+      spdlog::info(
+          "run folder '{}' holds a run that stopped before its first checkpoint: its "
+          "files are replaced",
+          run_dir);
+    }
+    const auto kept = folder.clear_previous_run();
+    if (!kept.empty()) {
+      spdlog::warn(
+          "run folder '{}': {} file(s) under frames/ or checkpoints/ that cosim has no "
+          "record of writing are kept (for example '{}')",
+          run_dir, kept.size(), kept.front());
+    }
+  }
+  if (folder.holds_foreign("scene.yaml") &&
+      fs::absolute(scene_path) != fs::absolute(run_dir + "/scene.yaml")) {
+    spdlog::error(
+        "run folder '{}' holds a scene.yaml that cosim did not write; the run would "
+        "replace it with its copy of '{}': choose another folder with --output",
+        run_dir, scene_path);
+    return kRunBadScene;
+  }
+  return 0;
+}
+
+// Where a stopped run can be resumed from, or that it cannot.
+void say_last_checkpoint(const std::string& run_dir) {
+  const std::string latest = run_dir + "/checkpoints/latest.yaml";
+  if (fs::exists(latest)) {
+    spdlog::error(
+        "the run stopped; resume it from its last complete checkpoint: cosim --restart {}", latest);
+  } else {
+    spdlog::error(
+        "the run stopped before its first checkpoint: there is none to resume from; "
+        "run the scene again (into the same folder) to start afresh");
+  }
+}
 
 int run_unguarded(const RunOptions& options) {
   setup_logging("");
@@ -652,19 +795,23 @@ int run_unguarded(const RunOptions& options) {
     run_dir =
         options.output_directory.value_or(scene->root()["output"]["directory"].as<std::string>());
     if (run_dir.empty()) run_dir = "runs/" + fs::path(scene_path).stem().string();
-    // A previous run's output is never mixed with a new one, nor silently deleted.
-    if (fs::exists(run_dir + "/checkpoints/latest.yaml") || fs::exists(run_dir + "/metrics.csv")) {
-      if (!options.overwrite) {
-        spdlog::error(
-            "run folder '{}' holds a previous run: resume it with --restart {}/checkpoints/"
-            "latest.yaml, choose another folder with --output, or replace it with --overwrite",
-            run_dir, run_dir);
-        return kRunBadScene;
-      }
-      for (const char* old : {"frames", "checkpoints", "metrics.csv", "cosim.log"}) {
-        fs::remove_all(fs::path(run_dir) / old);
-      }
-    }
+  }
+  if (const std::string why = unusable_run_folder(run_dir); !why.empty()) {
+    spdlog::error("run folder '{}' {}; choose another with --output", run_dir, why);
+    return kRunBadScene;
+  }
+  RunFolder folder(run_dir);
+  if (!manifest) {
+    if (const int refused = prepare_fresh_run(folder, scene_path, options.overwrite))
+      return refused;
+  }
+  folder.take_snapshot();
+  // Whatever ends the run, the files it wrote are on the record (at each checkpoint too).
+  struct RecordOnExit {
+    RunFolder& folder;
+    ~RecordOnExit() { folder.record_new_files(); }
+  } record_on_exit{folder};
+  if (!manifest) {
     fs::create_directories(run_dir);
     // The run keeps its own copy: a restart must see the scene the run started with.
     if (fs::absolute(scene_path) != fs::absolute(run_dir + "/scene.yaml")) {
@@ -691,6 +838,7 @@ int run_unguarded(const RunOptions& options) {
   std::optional<Coupler> coupler;
   try {
     coupler.emplace(std::move(*scene), run_dir);
+    coupler->record_files_into(&folder);
     coupler->start_partners();
     coupler->initialize();
     if (manifest) coupler->restore(*manifest);
@@ -700,12 +848,15 @@ int run_unguarded(const RunOptions& options) {
     spdlog::info("{} after step {} at t = {} s", complete ? "run complete" : "run stopped",
                  coupler->step(), coupler->time());
     return kRunDone;
+  } catch (const RunInterrupted& e) {
+    spdlog::warn("signal {} received: {}", pending_signal.load(), e.what());
+    if (coupler) coupler->abort_partners(e.what());
+    say_last_checkpoint(run_dir);
+    return kRunInterrupted;
   } catch (const PartnerFault& e) {
     spdlog::error("{}", e.what());
     if (coupler) coupler->abort_partners(e.what());
-    spdlog::error(
-        "the run stopped; the last complete checkpoint is named in {}/checkpoints/latest.yaml",
-        run_dir);
+    say_last_checkpoint(run_dir);
     return kRunPartnerFault;
   } catch (const CheckpointError& e) {
     spdlog::error("restart refused: {}", e.what());

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <thread>
+#include <vector>
 #include <zmq.hpp>
 
 namespace cosim::protocol {
@@ -83,15 +84,54 @@ struct Channel::Impl {
   std::string endpoint;
   std::size_t max_bytes = kDefaultMaxMessageBytes;
   std::uint64_t sequence = 0;
+  // The bound side is a ROUTER: every frame arrives with the routing id of its connection, and
+  // once a peer is admitted only its frames are read and only it is written to.
+  bool routed = false;
+  std::string admitted;     // routing id of the admitted peer; empty before admission
+  std::string last_sender;  // routing id of the last frame read
+  std::uint64_t dropped = 0;
+  ForeignMessageNote note_foreign;
+  // Each peer numbers its messages 1, 2, 3...: once the link is settled (the partner's first
+  // message read; the bound side: its peer admitted) every message must follow the last.
+  bool sequenced = false;
+  std::uint64_t last_sequence = 0;
 
-  void configure(std::size_t max_message_bytes) {
+  void configure(zmq::socket_type type, std::size_t max_message_bytes) {
     max_bytes = max_message_bytes;
-    socket = zmq::socket_t(context, zmq::socket_type::dealer);
+    socket = zmq::socket_t(context, type);
+    routed = type == zmq::socket_type::router;
+    // A frame to a connection that is gone is an error, not a silent drop.
+    if (routed) socket.set(zmq::sockopt::router_mandatory, true);
     // Long enough to flush a last Error or ShutdownReply, short enough not to hang on a dead peer.
     socket.set(zmq::sockopt::linger, 500);
     // ZeroMQ drops a peer whose frame exceeds this, so an oversized message cannot exhaust
     // memory; decode() repeats the check for transports that do not enforce it.
     socket.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(max_message_bytes));
+  }
+
+  // Reads one whole message. Returns false for a message to be ignored: one from a connection
+  // other than the admitted peer (counted and noted), or a ROUTER message of the wrong shape.
+  bool read(zmq::message_t& payload) {
+    if (!routed) return socket.recv(payload, zmq::recv_flags::dontwait).has_value();
+    std::vector<zmq::message_t> frames;
+    do {
+      zmq::message_t frame;
+      if (!socket.recv(frame, zmq::recv_flags::dontwait)) break;
+      frames.emplace_back(std::move(frame));
+    } while (socket.get(zmq::sockopt::rcvmore));
+    if (frames.empty()) return false;
+    std::string sender = frames[0].to_string();
+    if (!admitted.empty() && sender != admitted) {
+      ++dropped;
+      // 1st, 10th, 100th...: a flood cannot flood the log
+      const bool say = dropped == 1 || dropped == 10 || dropped == 100 || dropped % 1000 == 0;
+      if (say && note_foreign) note_foreign(dropped);
+      return false;
+    }
+    if (frames.size() != 2) return false;  // a DEALER peer sends exactly one frame
+    last_sender = std::move(sender);
+    payload = std::move(frames[1]);
+    return true;
   }
 };
 
@@ -112,7 +152,7 @@ Channel Channel::bind(const std::string& endpoint, std::size_t max_message_bytes
     impl->authenticator =
         std::make_unique<ZapAuthenticator>(impl->context, curve->allowed_client_public_key);
   }
-  impl->configure(max_message_bytes);
+  impl->configure(zmq::socket_type::router, max_message_bytes);
   if (curve) {
     impl->socket.set(zmq::sockopt::curve_server, true);
     impl->socket.set(zmq::sockopt::curve_secretkey, curve->server.secret_key);
@@ -131,7 +171,7 @@ Channel Channel::bind(const std::string& endpoint, std::size_t max_message_bytes
 Channel Channel::connect(const std::string& endpoint, std::size_t max_message_bytes,
                          const std::optional<CurveClientConfig>& curve) {
   auto impl = std::make_unique<Impl>();
-  impl->configure(max_message_bytes);
+  impl->configure(zmq::socket_type::dealer, max_message_bytes);
   if (curve) {
     impl->socket.set(zmq::sockopt::curve_serverkey, curve->server_public_key);
     impl->socket.set(zmq::sockopt::curve_publickey, curve->client.public_key);
@@ -151,17 +191,46 @@ const std::string& Channel::endpoint() const {
   return impl_->endpoint;
 }
 
+void Channel::admit_last_sender() {
+  impl_->admitted = impl_->last_sender;
+  impl_->sequenced = true;  // from the admitted peer's last message on
+}
+
+void Channel::on_foreign_message(ForeignMessageNote note) {
+  impl_->note_foreign = std::move(note);
+}
+
+std::uint64_t Channel::foreign_messages_dropped() const {
+  return impl_->dropped;
+}
+
 void Channel::send(v1::Envelope envelope, std::chrono::milliseconds timeout) {
   envelope.set_sequence(++impl_->sequence);
-  const std::string bytes = encode(std::move(envelope));
-  impl_->socket.set(zmq::sockopt::sndtimeo, static_cast<int>(timeout.count()));
+  send_frame(encode(std::move(envelope)), timeout);
+}
+
+void Channel::send_raw(const std::string& bytes) {
+  send_frame(bytes, std::chrono::milliseconds(0));
+}
+
+void Channel::send_frame(const std::string& bytes, std::chrono::milliseconds timeout) {
+  auto& socket = impl_->socket;
+  socket.set(zmq::sockopt::sndtimeo, static_cast<int>(timeout.count()));
+  const std::string& to = impl_->admitted.empty() ? impl_->last_sender : impl_->admitted;
+  if (impl_->routed && to.empty()) {
+    throw ProtocolError(v1::Error::CODE_IO, "could not send a message on '" + impl_->endpoint +
+                                                "': no peer has spoken on it yet");
+  }
   std::optional<std::size_t> sent;
   while (true) {
     try {
-      sent = impl_->socket.send(zmq::buffer(bytes), zmq::send_flags::none);
+      if (impl_->routed) socket.send(zmq::buffer(to), zmq::send_flags::sndmore);
+      sent = socket.send(zmq::buffer(bytes), zmq::send_flags::none);
       break;
     } catch (const zmq::error_t& e) {
-      if (e.num() != EINTR) throw;
+      if (e.num() == EINTR) continue;
+      if (e.num() != EHOSTUNREACH) throw;
+      break;  // the routed peer's connection is gone
     }
   }
   if (!sent) {
@@ -169,10 +238,6 @@ void Channel::send(v1::Envelope envelope, std::chrono::milliseconds timeout) {
                                                 "' within " + std::to_string(timeout.count()) +
                                                 " ms (no peer connected)");
   }
-}
-
-void Channel::send_raw(const std::string& bytes) {
-  impl_->socket.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
 }
 
 std::optional<v1::Envelope> Channel::receive(std::chrono::milliseconds timeout,
@@ -194,8 +259,18 @@ std::optional<v1::Envelope> Channel::receive(std::chrono::milliseconds timeout,
     }
     if (item.revents & ZMQ_POLLIN) {
       zmq::message_t message;
-      if (impl_->socket.recv(message, zmq::recv_flags::dontwait).has_value()) {
-        return decode(message.data(), message.size(), impl_->max_bytes);
+      if (impl_->read(message)) {
+        v1::Envelope envelope = decode(message.data(), message.size(), impl_->max_bytes);
+        if (impl_->sequenced && envelope.sequence() != impl_->last_sequence + 1) {
+          const std::string text = "message number " + std::to_string(envelope.sequence()) +
+                                   " follows number " + std::to_string(impl_->last_sequence) +
+                                   ": a message was lost, repeated or reordered";
+          impl_->last_sequence = envelope.sequence();
+          throw ProtocolError(v1::Error::CODE_BAD_MESSAGE, text);
+        }
+        impl_->last_sequence = envelope.sequence();
+        if (!impl_->routed) impl_->sequenced = true;
+        return envelope;
       }
     }
     if (check) check();

@@ -1,5 +1,7 @@
 #include "cosim/protocol/validate.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <unordered_set>
@@ -83,6 +85,10 @@ void validate_solid_state(const v1::SolidState& s, unsigned dimension) {
   }
 }
 
+void validate_solid_state_or_none(const v1::SolidState& s, unsigned dimension) {
+  validate_solid_state(s, s.ids_size() == 0 && s.dimension() == 0 ? 0 : dimension);
+}
+
 void validate_solid_forces(const v1::SolidForces& f, const v1::SolidState& state) {
   constexpr const char* kName = "SolidForces";
   check_dimension(kName, f.dimension(), state.dimension());
@@ -95,12 +101,78 @@ void validate_solid_forces(const v1::SolidForces& f, const v1::SolidState& state
              std::to_string(state.ids(i)) + " there (forces must follow the state's order)");
     }
   }
+  validate_solid_forces(f, state.dimension());
+}
+
+void validate_solid_forces(const v1::SolidForces& f, unsigned dimension) {
+  constexpr const char* kName = "SolidForces";
+  check_dimension(kName, f.dimension(), dimension);
+  const int n = f.ids_size();
   check_size(kName, "fx", f.fx(), n);
   check_size(kName, "fy", f.fy(), n);
-  check_size(kName, "fz", f.fz(), state.dimension() == 3 ? n : 0);
+  check_size(kName, "fz", f.fz(), dimension == 3 ? n : 0);
   check_finite(kName, "fx", f.fx(), f.ids());
   check_finite(kName, "fy", f.fy(), f.ids());
   check_finite(kName, "fz", f.fz(), f.ids());
+}
+
+void validate_advance_request(const v1::AdvanceRequest& r, unsigned dimension) {
+  if (!std::isfinite(r.time())) reject("AdvanceRequest.time is " + std::to_string(r.time()));
+  if (!(r.dt() > 0.0) || !std::isfinite(r.dt())) {
+    reject("AdvanceRequest.dt is " + std::to_string(r.dt()) + " s; it must be positive and finite");
+  }
+  if (r.subcycles() < 1 || r.subcycles() > kMaxSubcycles) {
+    reject("AdvanceRequest.subcycles is " + std::to_string(r.subcycles()) + "; it must be 1 to " +
+           std::to_string(kMaxSubcycles));
+  }
+  validate_solid_state_or_none(r.solids(), dimension);
+  const auto& f = r.forces();  // an empty set may leave its dimension unset
+  validate_solid_forces(f, f.ids_size() == 0 && f.dimension() == 0 ? 0 : dimension);
+}
+
+void validate_advance_reply(const v1::AdvanceReply& r, std::uint64_t step, double end_time) {
+  if (r.step() != step) {
+    reject("AdvanceReply.step is " + std::to_string(r.step()) + ", the request was step " +
+           std::to_string(step));
+  }
+  if (!(std::abs(r.time() - end_time) <= 1e-9 * std::max(1.0, std::abs(end_time)))) {
+    reject("AdvanceReply.time is " + std::to_string(r.time()) + " s, the step ends at " +
+           std::to_string(end_time) + " s");
+  }
+  if (!(r.compute_seconds() >= 0.0) || !std::isfinite(r.compute_seconds())) {
+    reject("AdvanceReply.compute_seconds is " + std::to_string(r.compute_seconds()) +
+           "; it must be finite and not negative");
+  }
+  for (int i = 0; i < r.stats_size(); ++i) {
+    const std::string& name = r.stats(i).name();
+    const bool plain = !name.empty() && name.size() <= kMaxStatNameLength &&
+                       std::all_of(name.begin(), name.end(), [](char c) {
+                         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+                       });
+    if (!plain) {
+      std::string shown;
+      for (char c : name.substr(0, kMaxStatNameLength)) {
+        shown += std::isprint(static_cast<unsigned char>(c)) ? std::string(1, c) : std::string("?");
+      }
+      reject("AdvanceReply.stats[" + std::to_string(i) + "].name '" + shown +
+             "' is not a column name: letters, digits, '_' and '.', at most " +
+             std::to_string(kMaxStatNameLength) + " characters");
+    }
+  }
+}
+
+void validate_same_solids(const v1::SolidState& now, const v1::SolidState& before) {
+  if (now.ids_size() != before.ids_size()) {
+    reject("SolidState holds " + std::to_string(now.ids_size()) + " particles, the step before " +
+           std::to_string(before.ids_size()) + ": the solids of a run are fixed");
+  }
+  for (int i = 0; i < now.ids_size(); ++i) {
+    if (now.ids(i) != before.ids(i)) {
+      reject("SolidState.ids[" + std::to_string(i) + "] is particle id " +
+             std::to_string(now.ids(i)) + ", the step before id " + std::to_string(before.ids(i)) +
+             ": the solids of a run and their order are fixed");
+    }
+  }
 }
 
 }  // namespace cosim::protocol

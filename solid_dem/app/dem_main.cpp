@@ -10,6 +10,7 @@
 #include "cosim/dem/scene_schema.hpp"
 #include "cosim/dem/scene_setup.hpp"
 #include "cosim/protocol/session_partner.hpp"
+#include "cosim/protocol/validate.hpp"
 
 namespace cosim::dem {
 namespace {
@@ -35,6 +36,7 @@ class SessionD : public protocol::PartnerSession {
   }
 
   v1::AdvanceReply advance(const v1::AdvanceRequest& request) override {
+    protocol::validate_advance_request(request, D);
     const auto start = std::chrono::steady_clock::now();
     auto& p = solver_.particles();
     const auto& f = request.forces();
@@ -110,7 +112,7 @@ class SessionD : public protocol::PartnerSession {
     }
     v1::RestoreReply reply;
     reply.set_step(request.step());
-    reply.set_time(request.time());
+    reply.set_time(solver_.time());  // the file's own time: cosim checks it against the manifest
     reply.set_max_stable_dt(solver_.stable_dt());
     *reply.mutable_solids() = state();
     return reply;

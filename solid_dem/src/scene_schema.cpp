@@ -13,7 +13,11 @@ scene::Key solid_section_schema() {
       Key::section_list(
           "particles",
           {
-              Key::integer("id").at_least(0).required().meaning("global particle id, unique"),
+              Key::integer("id")
+                  .at_least(0)
+                  .at_most(9007199254740992.0)  // 2^53: every id up to it is exact
+                  .required()
+                  .meaning("global particle id, unique"),
               Key::vector("position").unit("m").required().meaning("centre"),
               Key::vector("velocity").unit("m/s").fallback("0").meaning("initial velocity"),
               Key::number("diameter").unit("m").above(0).required().meaning("diameter d_s"),
@@ -48,7 +52,11 @@ scene::Key solid_section_schema() {
                   "lattice pitch in largest diameters"),
               Key::integer("count").at_least(0).fallback("0").meaning(
                   "random: number of particles (the region may hold fewer: an error says so)"),
-              Key::integer("seed").at_least(0).fallback("1").meaning("random generator seed"),
+              Key::integer("seed")
+                  .at_least(0)
+                  .at_most(9007199254740992.0)  // 2^53
+                  .fallback("1")
+                  .meaning("random generator seed"),
               Key::vector("velocity").unit("m/s").fallback("0").meaning("initial velocity"),
               Key::number("velocity_jitter")
                   .unit("m/s")

@@ -1,12 +1,33 @@
 #include "cosim/dem/scene_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <random>
 #include <sstream>
 #include <unordered_map>
 
+#include <unistd.h>
+
 namespace cosim::dem {
 namespace {
+
+// Refuses, before anything is allocated, a fill whose beads would not fit in this machine's
+// memory (a lattice of micrometre beads once ran out of time at Init instead). About 1 kB per
+// bead: its state, its cell and a dozen contacts with their history.
+void check_bead_budget(const scene::Scene& scene, const YAML::Node& node, const std::string& key,
+                       double beads) {
+  const double bytes = beads * 1.0e3;
+  const double memory =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (memory > 0.0 && bytes > 0.8 * memory) {
+    std::ostringstream text;
+    text << std::setprecision(3) << "the region asks for about " << beads << " beads, about "
+         << bytes / 1073741824.0 << " GiB, more than 80 % of this machine's "
+         << memory / 1073741824.0 << " GiB; choose larger beads or a smaller region";
+    throw DemError(scene.location(node, key) + text.str());
+  }
+}
 
 // Random sequential addition: candidates uniformly in the region, kept when they overlap no
 // particle placed before. Gives a loose random packing (up to ~0.3-0.4 volume fraction).
@@ -17,6 +38,7 @@ void fill_random(const scene::Scene& scene, const YAML::Node& region, const std:
   const double d_min = region["diameter"].as<double>();
   const double d_max = std::max(d_min, region["diameter_max"].as<double>());
   const std::size_t count = region["count"].as<std::size_t>();
+  check_bead_budget(scene, region["count"], key + ".count", static_cast<double>(count));
   const Vec<D> v = scene::as_vec<D>(region["velocity"]);
   const double rho = region["density"].as<double>();
   std::mt19937_64 random(region["seed"].as<std::uint64_t>());
@@ -82,6 +104,11 @@ void fill_lattice(const scene::Scene& scene, const YAML::Node& region, const std
   const double rho = region["density"].as<double>();
   std::mt19937_64 random(region["seed"].as<std::uint64_t>());
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double beads = 1.0;
+  for (int a = 0; a < D; ++a) {
+    beads *= std::max(0.0, std::floor((hi(a) - lo(a) - d_max) / pitch + 1e-9) + 1.0);
+  }
+  check_bead_budget(scene, region, key, beads);
   Eigen::Array<long, D, 1> cells;
   for (int a = 0; a < D; ++a) {
     cells(a) = static_cast<long>(std::floor((hi(a) - lo(a) - d_max) / pitch + 1e-9)) + 1;

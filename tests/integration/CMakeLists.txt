@@ -5,11 +5,13 @@ set(CASES
   integration_mock_pair_3d_subcycles
   integration_python_fluid
   integration_tcp_transport
+  fault_tcp_intruder_is_ignored
   integration_curve_transport
   integration_fluid_only_starts_no_solid
   integration_solid_only_starts_no_fluid
   fault_partner_exits
   fault_partner_hangs
+  fault_other_partner_dies
   fault_wrong_protocol_version
   fault_wrong_session_token
   fault_nan_in_solid_state
@@ -17,10 +19,14 @@ set(CASES
   fault_missing_executable
   fault_orchestrator_killed
   fault_interrupted_writes_checkpoint
+  fault_signal_while_partner_hangs
+  fault_stopped_before_any_checkpoint
   restart_serial_bitwise
   restart_parallel_bitwise
   restart_refuses_corrupt_checkpoint
   restart_refuses_modified_scene
+  restart_checks_the_manifest_against_its_files
+  restart_keeps_later_checkpoints_until_it_writes_one
   restart_dem_bitwise
   restart_dem_fixed_bitwise
   restart_kinematic_bed_bitwise
@@ -34,10 +40,13 @@ set(CASES
   fault_isph_ppe_not_converging
   fault_isph_speed_bound
   fault_isph_region_outside_tank
+  fault_resolution_beyond_memory
   restart_from_an_older_checkpoint
   restart_coupled_bitwise
   integration_coupled_schemes_agree
   scene_refuses_to_mix_runs
+  scene_overwrite_deletes_only_what_cosim_wrote
+  scene_refuses_a_run_folder_path_too_long
   scene_cli_refuses_bad_scene
   bench_accuracy_cost_pipeline)
 foreach(case ${CASES})

@@ -4,9 +4,12 @@ Usage: cases.py BINDIR CASE   (one ctest test per case, see CMakeLists.txt)."""
 import csv
 import math
 import os
+import re
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -132,6 +135,16 @@ def integration_tcp_transport(bindir):
     run = _same_as_cpp_pair(bindir, "tcp_transport.yaml", rtol=1e-12)
     run.expect_log("on tcp://127.0.0.1:")
     run.cleanup()
+    # address: localhost is bound as 127.0.0.1 (ZeroMQ binds addresses, not host names).
+    text = open(os.path.join(SCENES, "tcp_transport.yaml")).read()
+    scene = os.path.join(tempfile.mkdtemp(prefix="cosim_it_"), "tcp_localhost.yaml")
+    open(scene, "w").write(text.replace("transport: tcp}", "transport: tcp, address: localhost}"))
+    run = Run(bindir, scene)
+    run()
+    run.expect_exit(0)
+    run.expect_log("on tcp://127.0.0.1:")
+    run.cleanup()
+    shutil.rmtree(os.path.dirname(scene), ignore_errors=True)
 
 
 def integration_curve_transport(bindir):
@@ -196,6 +209,13 @@ def fault_partner_hangs(bindir):
     run.cleanup()
 
 
+def fault_other_partner_dies(bindir):
+    """The solid dies while cosim waits on the (hung) fluid: named within a second or two."""
+    run = _fault(bindir, "fault_other_partner_dies.yaml", 3, "solid partner 'mock_solid'",
+                 "exited with status 3", "during step 3", within=10)
+    run.cleanup()
+
+
 def fault_wrong_protocol_version(bindir):
     run = _fault(bindir, "fault_wrong_version.yaml", 3, "solid partner 'mock_solid'",
                  "was refused at Hello", "protocol version 99, cosim speaks 1")
@@ -203,13 +223,93 @@ def fault_wrong_protocol_version(bindir):
 
 
 def fault_wrong_session_token(bindir):
+    """A Hello without the token is refused and does not stop the run (any local process may
+    have sent it); the partner's own exit after the refusal does, naming what was refused."""
     run = _fault(bindir, "fault_wrong_token.yaml", 3, "fluid partner 'mock_fluid'",
-                 "session token does not match")
+                 "exited with status", "refused a Hello whose session token does not match")
+    run.cleanup()
+
+
+def _intrude(bindir, endpoints, stop, received):
+    """Another local process on both tcp coupling sockets: it sends what a partner would
+    (forged replies, an Error, a Hello without the token) and keeps what it is sent."""
+    import zmq
+    sys.path.insert(0, os.path.join(bindir, "..", "python"))
+    from cosim_proto import cosim_pb2 as pb
+    context = zmq.Context()
+    sockets = []
+    for endpoint in endpoints:
+        s = context.socket(zmq.DEALER)
+        s.setsockopt(zmq.LINGER, 0)
+        s.connect(endpoint)
+        sockets.append(s)
+    forged = []
+    e = pb.Envelope(protocol_version=pb.PROTOCOL_VERSION_CURRENT, sequence=1)
+    e.hello.protocol_version = pb.PROTOCOL_VERSION_CURRENT
+    e.hello.session_token = "guessed"
+    forged.append(e.SerializeToString())
+    for step in range(0, 1000, 7):
+        e = pb.Envelope(protocol_version=pb.PROTOCOL_VERSION_CURRENT, sequence=step + 2)
+        e.advance_reply.step = step
+        e.advance_reply.time = (step + 1) * 1e-3
+        e.advance_reply.max_stable_dt = float("inf")
+        e.advance_reply.forces.dimension = 2
+        e.advance_reply.forces.ids.extend([7, 3])
+        e.advance_reply.forces.fx.extend([float("nan"), 1e9])
+        e.advance_reply.forces.fy.extend([1e9, float("nan")])
+        forged.append(e.SerializeToString())
+    e = pb.Envelope(protocol_version=pb.PROTOCOL_VERSION_CURRENT, sequence=9999)
+    e.error.code = pb.Error.CODE_NUMERICAL
+    e.error.text = "forged error"
+    forged.append(e.SerializeToString())
+    k = 0
+    while not stop.is_set():
+        for s in sockets:
+            s.send(forged[k % len(forged)], zmq.NOBLOCK)
+            while s.poll(0):
+                envelope = pb.Envelope()
+                envelope.ParseFromString(s.recv())
+                received.append(envelope.WhichOneof("body"))
+        k += 1
+        time.sleep(0.0005)
+    context.destroy(linger=0)
+
+
+def fault_tcp_intruder_is_ignored(bindir):
+    """A local process that connects to a tcp coupling socket is never read nor written to:
+    the run ends as it ends without it, and the log says that messages were dropped."""
+    import threading
+    clean = Run(bindir, "tcp_intruder.yaml", name="clean")
+    clean()
+    clean.expect_exit(0)
+    run = Run(bindir, "tcp_intruder.yaml")
+    proc = run.start()
+    log_path = os.path.join(run.run_dir, "cosim.log")
+    read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
+    check(_wait_for(read, lambda t: t.count(" on tcp://127.0.0.1:") == 2), "no tcp sockets")
+    endpoints = re.findall(r" on (tcp://127\.0\.0\.1:\d+)", read())
+    stop, received = threading.Event(), []
+    intruder = threading.Thread(target=_intrude, args=(bindir, endpoints, stop, received))
+    intruder.start()
+    try:
+        out, err = proc.communicate(timeout=120)
+    finally:
+        stop.set()
+        intruder.join()
+    run.result, run.log = proc, err
+    run.expect_exit(0)
+    run.expect_log("dropped a message from another connection")
+    check(set(received) <= {"error"},
+          "the intruder was sent %s" % sorted(set(received) - {"error"}))
+    for role in ("fluid", "solid"):
+        same_bits(clean.final_state(role), run.final_state(role), role + " final checkpoint")
+    clean.cleanup()
     run.cleanup()
 
 
 def fault_nan_in_solid_state(bindir):
-    run = _fault(bindir, "fault_nan_state.yaml", 3, "invalid coupling data at step 2",
+    run = _fault(bindir, "fault_nan_state.yaml", 3, "solid partner 'mock_solid'",
+                 "sent invalid coupling data", "during step 2",
                  "SolidState.vx[0] of particle id 1 is nan")
     run.cleanup()
 
@@ -270,6 +370,44 @@ def fault_interrupted_writes_checkpoint(bindir):
     run.cleanup()
 
 
+def fault_signal_while_partner_hangs(bindir):
+    """SIGINT while a partner hangs: cosim stops within the grace (not the 60 s timeout), exits
+    130, keeps the last checkpoint (step 2) and leaves no process behind."""
+    run = Run(bindir, "fault_hang_then_signal.yaml")
+    proc = run.start()
+    log_path = os.path.join(run.run_dir, "cosim.log")
+    read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
+    check(_wait_for(read, lambda t: "checkpoint at step 2" in t), "run did not get going")
+    pids = run.partner_pids(read())
+    time.sleep(0.5)  # the fluid is now hung in step 3
+    started = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=30)
+    elapsed = time.monotonic() - started
+    check(proc.returncode == 130, "exit code %d, log:\n%s" % (proc.returncode, err))
+    check(elapsed < 6, "cosim took %.1f s to stop after the signal" % elapsed)
+    check("had not answered during step 3" in err and "--restart" in err, "log:\n" + err)
+    expect_no_children(pids)
+    m = expect_readable_checkpoint(run)
+    check(m["step"] == 2, "latest checkpoint is at step %s, expected 2" % m["step"])
+    run.cleanup()
+
+
+def fault_stopped_before_any_checkpoint(bindir):
+    """A run that stops before its first checkpoint says there is none, and a rerun into the
+    same folder starts afresh instead of being refused."""
+    run = Run(bindir, "fault_before_first_checkpoint.yaml")
+    run(timeout=60)
+    run.expect_exit(3)
+    run.expect_log("stopped before its first checkpoint: there is none to resume from")
+    check("latest.yaml" not in run.log, "the log names a latest.yaml that does not exist")
+    again = run(timeout=60)
+    check("holds a previous run" not in again.stderr, "the rerun was refused:\n" + again.stderr)
+    run.expect_exit(3)  # the same fault again, from a fresh start
+    run.expect_log("stopped before its first checkpoint")
+    run.cleanup()
+
+
 # ---- restart --------------------------------------------------------------------------------
 
 def _straight_and_split(bindir, scene, stop_at):
@@ -325,6 +463,69 @@ def restart_refuses_corrupt_checkpoint(bindir):
     run.expect_exit(4)
     run.expect_log("restart refused", os.path.realpath(solid).split("/run/")[-1], "checksum")
     check(not run.partner_pids(), "a partner was started for a corrupt checkpoint")
+    run.cleanup()
+
+
+def _edit_manifest(path, old, new):
+    text = open(path).read()
+    check(old in text, "manifest lacks %r:\n%s" % (old, text))
+    open(path, "w").write(text.replace(old, new, 1))
+
+
+def restart_checks_the_manifest_against_its_files(bindir):
+    """A manifest's step and time must be those of the files it names: an unreadable time, an
+    edited step or time, or a partner file from another checkpoint (its checksum fixed in the
+    manifest) is refused, and no checkpoint is deleted."""
+    run = Run(bindir, "isph_dam_break_small.yaml")
+    run()
+    run.expect_exit(0)
+    checkpoints = os.path.join(run.run_dir, "checkpoints")
+    before = sorted(n for n in os.listdir(checkpoints) if n.startswith("step_"))
+    first = os.path.join(checkpoints, before[0], "manifest.yaml")
+    pristine = open(first).read()
+    m = yaml.safe_load(pristine)
+    for old, new, expected in [
+            ("time: " + str(m["time"]), "time: banana", "has time 'banana'"),
+            ("step: %d" % m["step"], "step: %d" % (m["step"] + 1), "were written at step %d" % m["step"]),
+            ("time: " + str(m["time"]), "time: 0.06", "were written at step")]:
+        open(first, "w").write(pristine)
+        _edit_manifest(first, old, new)
+        run(restart=first)
+        run.expect_exit(4)
+        run.expect_log("restart refused", expected)
+    # The fluid file of the last checkpoint, its checksum written into the first's manifest.
+    open(first, "w").write(pristine)
+    last = yaml.safe_load(open(os.path.join(checkpoints, "latest.yaml")))
+    fluid = os.path.join(checkpoints, before[0], m["partners"]["fluid"]["file"])
+    shutil.copy(os.path.join(checkpoints, last["partners"]["fluid"]["file"]), fluid)
+    _edit_manifest(first, m["partners"]["fluid"]["checksum"], last["partners"]["fluid"]["checksum"])
+    run(restart=first)
+    run.expect_exit(4)
+    run.expect_log("restart refused", "the file belongs to another checkpoint")
+    after = sorted(n for n in os.listdir(checkpoints) if n.startswith("step_"))
+    check(after == before, "checkpoints %s after the refusals, %s before" % (after, before))
+    run.cleanup()
+
+
+def restart_keeps_later_checkpoints_until_it_writes_one(bindir):
+    """Resuming from an older checkpoint deletes the later ones only once the resumed run has
+    written its own: a resumed run that stops at once loses none."""
+    run = Run(bindir, "mock_pair_serial.yaml")
+    run()
+    run.expect_exit(0)
+    checkpoints = os.path.join(run.run_dir, "checkpoints")
+    before = sorted(n for n in os.listdir(checkpoints) if n.startswith("step_"))
+    check(len(before) >= 2, "checkpoints: %s" % before)
+    older = os.path.join(checkpoints, before[0], "manifest.yaml")
+    step = yaml.safe_load(open(older))["step"]
+    run(restart=older, env={"MOCK_SOLID_EXIT_AT_STEP": str(step + 3)})
+    run.expect_exit(3)
+    run.expect_log("restored step %d" % step, "solid partner 'mock_solid'", "exited")
+    after = sorted(n for n in os.listdir(checkpoints) if n.startswith("step_"))
+    check(after == before, "checkpoints %s -> %s" % (before, after))
+    run(restart=older)  # resumed for real: the later ones are replaced by its own
+    run.expect_exit(0)
+    check(yaml.safe_load(open(run.latest_manifest()))["step"] == 200, "did not reach the end")
     run.cleanup()
 
 
@@ -490,12 +691,14 @@ def integration_isph_fluid_only(bindir):
     run.expect_exit(0)
     run.expect_log("fluid partner 'isph'", "pressure projection", "no 'solid' section")
     metrics = run.metrics()
-    check(np.all(metrics["fluidppe_residual"] < 1e-7), "a PPE solve did not converge")
+    # Every setting of the run in one file, the defaults the scene left out marked.
+    settings = open(os.path.join(run.run_dir, "settings.yaml")).read()
+    tolerance = float(yaml.safe_load(settings)["fluid"]["ppe"]["tolerance"])
+    check(np.all(metrics["fluidppe_residual"] <= tolerance),
+          "a PPE solve stopped above its tolerance %g" % tolerance)
     check(np.all(metrics["fluidppe_iterations"] >= 1), "no PPE iterations recorded")
     frames = os.listdir(os.path.join(run.run_dir, "frames"))
     check("fluid.xdmf" in frames and "fluid_000005.h5" in frames, "frames: %s" % sorted(frames))
-    # Every setting of the run in one file, the defaults the scene left out marked.
-    settings = open(os.path.join(run.run_dir, "settings.yaml")).read()
     check("  kernel: wendland_c2  # default\n" in settings and "# default" not in
           settings.split("particle_spacing:")[1].split("\n")[0], "settings.yaml:\n" + settings)
     run.expect_log("every setting, defaults marked:")
@@ -518,6 +721,17 @@ def fault_isph_speed_bound(bindir):
     check(dumps, "no state dump was written")
     expect_readable_checkpoint(run)
     run.cleanup()
+
+
+def fault_resolution_beyond_memory(bindir):
+    """A spacing or a bead size far too small for this machine is refused at Init with the
+    estimate and the key, within seconds, instead of std::bad_alloc or a timeout."""
+    for scene, fragments in [
+            ("fault_huge_fluid.yaml", ["fluid partner 'isph'", "fluid.particle_spacing",
+                                       "particles", "GiB", "choose a coarser spacing"]),
+            ("fault_huge_bed.yaml", ["solid partner 'dem'", "solid.fill[0]", "beads", "GiB"])]:
+        run = _fault(bindir, scene, 3, *fragments, within=20)
+        run.cleanup()
 
 
 def fault_isph_region_outside_tank(bindir):
@@ -601,6 +815,55 @@ def scene_refuses_to_mix_runs(bindir):
     run.expect_log("holds a previous run", "--overwrite")
     run("--overwrite")
     run.expect_exit(0)
+    run.cleanup()
+
+
+def scene_refuses_a_run_folder_path_too_long(bindir):
+    """A run folder whose files could not be written is refused before anything starts (it
+    once ended in a raw filesystem error at the first checkpoint, exit 1)."""
+    run = Run(bindir, "solid_only.yaml")
+    for folder, fragment in [(os.path.join(run.work, "x" * 300), "more than the file system's"),
+                             (os.path.join(run.work, *(["y" * 200] * 25)), "characters long")]:
+        result = subprocess.run([run.cosim, run.scene, "--output", folder], capture_output=True,
+                                text=True, timeout=60)
+        check(result.returncode == 2 and fragment in result.stderr and
+              "choose another with --output" in result.stderr,
+              "exit %d:\n%s" % (result.returncode, result.stderr))
+    run.cleanup()
+
+
+def scene_overwrite_deletes_only_what_cosim_wrote(bindir):
+    """--overwrite replaces the previous run's files and keeps a user's files in the folder,
+    in frames/ too; a scene.yaml that cosim did not write is not replaced."""
+    run = Run(bindir, "solid_only.yaml")
+    run()
+    run.expect_exit(0)
+    old_frames = sorted(os.listdir(os.path.join(run.run_dir, "frames")))
+    check(any(n.endswith(".h5") for n in old_frames), "no frames: %s" % old_frames)
+    mine = [os.path.join(run.run_dir, "notes.txt"), os.path.join(run.run_dir, "frames", "mine.h5"),
+            os.path.join(run.run_dir, "checkpoints", "keep", "a.txt")]
+    for path in mine:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        open(path, "w").write("the user's\n")
+    stale = os.path.join(run.run_dir, "frames", old_frames[0])
+    run("--overwrite")
+    run.expect_exit(0)
+    run.expect_log("cosim has no record of writing are kept")
+    for path in mine:
+        check(os.path.exists(path) and open(path).read() == "the user's\n", "lost " + path)
+    check(os.path.exists(stale), "the new run wrote no frame %s" % stale)
+    record = open(os.path.join(run.run_dir, ".cosim-files")).read().split()
+    check("notes.txt" not in record and "frames/mine.h5" not in record,
+          "the record names the user's files: %s" % record)
+    # A folder whose scene.yaml is the user's is refused, the file untouched.
+    other = os.path.join(run.work, "other")
+    os.makedirs(other)
+    open(os.path.join(other, "scene.yaml"), "w").write("# the user's\n")
+    result = subprocess.run([run.cosim, run.scene, "--output", other], capture_output=True,
+                            text=True, timeout=60)
+    check(result.returncode == 2 and "holds a scene.yaml that cosim did not write" in
+          result.stderr, "exit %d:\n%s" % (result.returncode, result.stderr))
+    check(open(os.path.join(other, "scene.yaml")).read() == "# the user's\n", "scene replaced")
     run.cleanup()
 
 

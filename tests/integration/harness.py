@@ -40,7 +40,7 @@ class Run:
         self.run_dir = os.path.join(self.work, name or "run")
         self.result = None
 
-    def __call__(self, *args, timeout=120, restart=None):
+    def __call__(self, *args, timeout=120, restart=None, env=None):
         cmd = [self.cosim]
         if restart:
             cmd += ["--restart", restart]
@@ -49,7 +49,8 @@ class Run:
         cmd += list(args)
         started = time.monotonic()
         self.result = subprocess.run(cmd, cwd=self.work, capture_output=True, text=True,
-                                     timeout=timeout)
+                                     timeout=timeout,
+                                     env=None if env is None else dict(os.environ, **env))
         self.elapsed = time.monotonic() - started
         self.log = self.result.stderr
         return self.result

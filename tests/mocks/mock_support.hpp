@@ -21,7 +21,8 @@ namespace cosim::mocks {
 namespace v1 = ::cosim::v1;
 
 // --exit-at-step N, --hang-at-step N, --nan-at-step N, --error-at-step N,
-// --protocol-version V, --token T, --max-dt S
+// --protocol-version V, --token T, --max-dt S; and MOCK_SOLID_EXIT_AT_STEP=N in the
+// environment (for a resumed run, whose scene cannot change)
 struct MockFaults {
   std::optional<std::uint64_t> exit_at, hang_at, nan_at, error_at;
   std::optional<std::uint32_t> protocol_version;
@@ -30,6 +31,10 @@ struct MockFaults {
 
   static MockFaults parse(int argc, char** argv) {
     MockFaults f;
+    if (const char* at = std::getenv("MOCK_SOLID_EXIT_AT_STEP");
+        at && std::string(argv[0]).find("mock_solid") != std::string::npos) {
+      f.exit_at = std::stoull(at);
+    }
     for (int i = 1; i + 1 < argc; i += 2) {
       const std::string flag = argv[i];
       const std::string value = argv[i + 1];

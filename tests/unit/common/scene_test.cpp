@@ -66,6 +66,35 @@ TEST(Scene, UnknownKeySuggestsNearest) {
   EXPECT_NE(issue.message.find("did you mean 'density'?"), std::string::npos) << issue.message;
 }
 
+// yaml-cpp reads the first of two equal keys; the scene once ran on it without a word.
+TEST(Scene, KeyGivenTwiceIsRefused) {
+  const auto issue =
+      single_issue(replace(kValid, "  density: 1000", "  density: 1000\n  density: 998"));
+  EXPECT_EQ(issue.line, 9);
+  EXPECT_EQ(issue.key, "fluid.density");
+  EXPECT_NE(issue.message.find("is given twice (first at line 8)"), std::string::npos)
+      << issue.message;
+  const auto in_list =
+      single_issue(replace(kValid, "diameter: 0.01,", "diameter: 0.01, diameter: 0.02,"));
+  EXPECT_EQ(in_list.key, "solid.particles[0].diameter");
+}
+
+// A byte that is not UTF-8, even in a comment, once passed the parser and broke InitRequest.
+TEST(Scene, ByteThatIsNotUtf8IsRefusedWithItsLine) {
+  const auto issue = single_issue(replace(kValid, "  dt: 0.001", "  dt: 0.001  # caf\xe9 au lait"));
+  EXPECT_EQ(issue.line, 5);
+  EXPECT_EQ(issue.column, 19);
+  EXPECT_NE(issue.message.find("byte 0xE9 is not UTF-8"), std::string::npos) << issue.message;
+  // Well-formed UTF-8 in a comment is fine.
+  EXPECT_NO_THROW(
+      parse(replace(kValid, "  dt: 0.001", "  dt: 0.001  # caf\xc3\xa9, \xe2\x88\x86t")));
+  for (const char* bad : {"\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x88"}) {
+    EXPECT_THROW(parse(replace(kValid, "  dt: 0.001", std::string("  dt: 0.001  # ") + bad)),
+                 SceneError)
+        << "accepted " << bad;
+  }
+}
+
 TEST(Scene, UnknownTopLevelKey) {
   const auto issue = single_issue(std::string(kValid) + "coupling_scheme: serial\n");
   EXPECT_EQ(issue.line, 13);
@@ -138,6 +167,33 @@ TEST(Scene, PlainTcpOnlyOnLoopback) {
       single_issue(std::string(kValid) + "coupling:\n  transport: tcp\n  address: 0.0.0.0\n");
   EXPECT_EQ(issue.key, "coupling.address");
   EXPECT_NE(issue.message.find("curve"), std::string::npos);
+}
+
+// "::1" and host names once passed the parser and failed only when the socket was bound.
+TEST(Scene, CouplingAddressIsAnIpv4AddressOrLocalhost) {
+  for (const char* bad : {"::1", "my-host", "127.0.0", "256.0.0.1"}) {
+    const auto issue = single_issue(std::string(kValid) +
+                                    "coupling:\n  transport: tcp\n  address: '" + bad + "'\n");
+    EXPECT_EQ(issue.key, "coupling.address") << bad;
+    EXPECT_NE(issue.message.find("is not an IPv4 address"), std::string::npos) << issue.message;
+  }
+  for (const char* good : {"localhost", "127.0.0.1", "127.0.0.2"}) {
+    EXPECT_NO_THROW(
+        parse(std::string(kValid) + "coupling:\n  transport: tcp\n  address: " + good + "\n"))
+        << good;
+  }
+}
+
+// An integer too large for the key's type once ended in a yaml-cpp message naming no key.
+TEST(Scene, HugeIntegerIsRefusedWithItsKey) {
+  const auto issue =
+      single_issue(std::string(kValid) + "checkpoint:\n  keep: 99999999999999999999\n");
+  EXPECT_EQ(issue.key, "checkpoint.keep");
+  EXPECT_EQ(issue.line, 14);
+  EXPECT_NE(issue.message.find("expected an integer of at most 2147483647"), std::string::npos)
+      << issue.message;
+  const auto id = single_issue(replace(kValid, "id: 1,", "id: 99999999999999999999,"));
+  EXPECT_EQ(id.key, "solid.particles[0].id");
 }
 
 TEST(Scene, InvalidYamlNamesLine) {

@@ -90,3 +90,54 @@ TEST(Transport, CurveAdmitsOnlyTheAuthorisedClient) {
   ASSERT_TRUE(got);
   EXPECT_EQ(got->hello().code_name(), "test");
 }
+
+// Once the bound side admits a peer, a second connection is neither read nor written to: its
+// frames are dropped and counted, and replies go to the admitted peer only.
+TEST(Transport, OnlyTheAdmittedPeerIsHeard) {
+  auto server = Channel::bind("tcp://127.0.0.1:*", kDefaultMaxMessageBytes);
+  std::uint64_t noted = 0;
+  server.on_foreign_message([&](std::uint64_t dropped) { noted = dropped; });
+  auto partner = Channel::connect(server.endpoint(), kDefaultMaxMessageBytes);
+  partner.send(hello());
+  ASSERT_TRUE(server.receive(5s));
+  server.admit_last_sender();
+  auto intruder = Channel::connect(server.endpoint(), kDefaultMaxMessageBytes);
+  for (int i = 0; i < 10; ++i) intruder.send(hello());
+  EXPECT_FALSE(server.receive(500ms)) << "a frame of the second connection was read";
+  EXPECT_EQ(server.foreign_messages_dropped(), 10u);
+  EXPECT_EQ(noted, 10u);
+  v1::Envelope answer;
+  answer.mutable_welcome()->set_orchestrator_version("test");
+  server.send(answer);
+  EXPECT_TRUE(partner.receive(5s));
+  EXPECT_FALSE(intruder.receive(300ms)) << "the second connection was written to";
+  partner.send(hello());
+  EXPECT_TRUE(server.receive(5s));
+}
+
+TEST(Transport, BoundSideCannotSpeakFirst) {
+  auto server = Channel::bind("tcp://127.0.0.1:*", kDefaultMaxMessageBytes);
+  EXPECT_THROW(server.send(hello(), 100ms), ProtocolError);
+}
+
+// docs/protocol.md: nothing is silently accepted, the envelope's sequence included.
+TEST(Transport, AMessageOutOfSequenceIsRefused) {
+  auto server = Channel::bind("tcp://127.0.0.1:*", kDefaultMaxMessageBytes);
+  auto client = Channel::connect(server.endpoint(), kDefaultMaxMessageBytes);
+  client.send(hello());  // sequence 1
+  ASSERT_TRUE(server.receive(5s));
+  server.admit_last_sender();
+  client.send(hello());  // 2
+  ASSERT_TRUE(server.receive(5s));
+  v1::Envelope skipped = hello();
+  skipped.set_protocol_version(kProtocolVersion);
+  skipped.set_sequence(5);
+  client.send_raw(encode(skipped));
+  try {
+    server.receive(5s);
+    FAIL() << "a message numbered 5 after 2 was accepted";
+  } catch (const ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("message number 5 follows number 2"), std::string::npos)
+        << e.what();
+  }
+}

@@ -104,3 +104,75 @@ TEST(Validate, ForcesMustFollowStateOrder) {
         << e.what();
   }
 }
+
+namespace {
+
+v1::AdvanceRequest advance_request() {
+  v1::AdvanceRequest r;
+  r.set_step(3);
+  r.set_time(0.003);
+  r.set_dt(0.001);
+  r.set_subcycles(4);
+  *r.mutable_solids() = state3(2);
+  return r;
+}
+
+std::string advance_rejection(const v1::AdvanceRequest& r) {
+  try {
+    validate_advance_request(r, 3);
+  } catch (const ProtocolError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Validate, AdvanceRequestAcceptsAConsistentStep) {
+  EXPECT_EQ(advance_rejection(advance_request()), "");
+  v1::AdvanceRequest none = advance_request();
+  none.clear_solids();  // a run without solids sends none
+  EXPECT_EQ(advance_rejection(none), "");
+}
+
+TEST(Validate, AdvanceRequestRefusesAStepThatCannotBeTaken) {
+  for (const double dt : {0.0, -1e-3, std::nan(""), double(INFINITY)}) {
+    v1::AdvanceRequest r = advance_request();
+    r.set_dt(dt);
+    EXPECT_NE(advance_rejection(r).find("AdvanceRequest.dt is"), std::string::npos) << dt;
+  }
+  v1::AdvanceRequest r = advance_request();
+  r.set_time(std::nan(""));
+  EXPECT_NE(advance_rejection(r).find("AdvanceRequest.time"), std::string::npos);
+  for (const std::uint32_t subcycles : {0u, kMaxSubcycles + 1, 4294967295u}) {
+    r = advance_request();
+    r.set_subcycles(subcycles);
+    EXPECT_NE(advance_rejection(r).find("AdvanceRequest.subcycles is"), std::string::npos)
+        << subcycles;
+  }
+}
+
+// Arrays shorter than the ids were once read past their end by both partners.
+TEST(Validate, AdvanceRequestRefusesArraysShorterThanTheIds) {
+  v1::AdvanceRequest r = advance_request();
+  r.mutable_solids()->mutable_x()->RemoveLast();
+  EXPECT_NE(advance_rejection(r).find("SolidState.x has 1 entries, expected 2"), std::string::npos)
+      << advance_rejection(r);
+  r = advance_request();
+  r.clear_solids();
+  auto* f = r.mutable_forces();
+  f->set_dimension(3);
+  f->add_ids(10);
+  f->add_ids(11);
+  f->add_fx(0.0);
+  f->add_fx(0.0);
+  f->add_fy(0.0);  // fy and fz one short
+  f->add_fz(0.0);
+  EXPECT_NE(advance_rejection(r).find("SolidForces.fy has 1 entries"), std::string::npos)
+      << advance_rejection(r);
+  f->add_fy(0.0);
+  f->add_fz(std::nan(""));
+  EXPECT_NE(advance_rejection(r).find("SolidForces.fz[1] of particle id 11 is nan"),
+            std::string::npos)
+      << advance_rejection(r);
+}

@@ -39,15 +39,16 @@ double run_to(IsphSolver<D>& solver, double t_end, double dt_max) {
 }  // namespace
 
 // All PPE solvers give the same pressure, to their tolerance, on the same steps (hydrostatic
-// column, 30 steps of 2 ms).
+// column, 30 steps of 2 ms). The iterative ones are held to 1e-10 here, far below the default,
+// so that a difference is the solver's and not the stopping rule's.
 TEST(Ppe, SolversAgree) {
   std::vector<std::vector<double>> pressures;
   for (const char* solver : {"cholmod", "umfpack", "cg_jacobi", "cg_ic", "bicgstab", "cg_amg"}) {
     if (!ppe_solver_available(ppe_solver_from_name(solver))) continue;  // a build without hypre
     const auto scene = cosim::validation::load_config(
         "isph_hydrostatic.yaml", schema(),
-        {{"particle_spacing: 0.005",
-          std::string("particle_spacing: 0.005\n  ppe: {solver: ") + solver + "}"}});
+        {{"particle_spacing: 0.005", std::string("particle_spacing: 0.005\n  ppe: {solver: ") +
+                                         solver + ", tolerance: 1.0e-10}"}});
     auto fluid = build_solver<2>(scene);
     for (int k = 0; k < 30; ++k) fluid.step(2e-3);
     pressures.push_back(fluid.particles().pressure);

@@ -53,6 +53,7 @@ class StateReader {
   StateReader& operator=(const StateReader&) = delete;
 
   bool has(const std::string& name) const;
+  bool has_attribute(const std::string& attribute) const;
   std::vector<double> doubles(const std::string& name) const;
   std::vector<std::uint64_t> u64s(const std::string& name) const;
   std::vector<std::int64_t> i64s(const std::string& name) const;

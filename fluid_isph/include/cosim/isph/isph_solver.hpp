@@ -237,6 +237,7 @@ class IsphSolver {
   void correct(double dt);
   void keep_out_of_walls(double dt);  // dt: the step just taken
   void check_state() const;
+  std::string state_failure(std::size_t i) const;  // why particle i fails check_state
   const PorousZone<D>& nearest_zone(const Vec<D>& x) const;
   Vec<D> wall_velocity(int wall) const;
   bool walls_move() const;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "cosim.pb.h"
@@ -42,6 +43,10 @@ Manifest read_manifest(const std::string& path);
 
 // Coupling data the orchestrator holds between steps.
 struct CouplingData {
+  // The step and time the data belong to, checked against the manifest on a restart (absent
+  // from older checkpoints: nullopt when read from one).
+  std::optional<std::uint64_t> step;
+  std::optional<double> time;
   double fluid_max_dt = 0.0;
   double solid_max_dt = 0.0;
   double time_compensation = 0.0;  // s, the rounding error carried by the time sum

@@ -1,0 +1,124 @@
+#include "cosim/orchestrator/run_folder.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+namespace cosim::orchestrator {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A path from the record that stays inside the folder (the record is a file in a folder the
+// user may edit: nothing it says may reach outside).
+bool inside(const std::string& relative) {
+  const fs::path p(relative);
+  if (relative.empty() || p.is_absolute()) return false;
+  return std::none_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; });
+}
+
+}  // namespace
+
+RunFolder::RunFolder(std::string path) : path_(std::move(path)) {
+  recorded_ = read_record();
+  if (recorded_.empty() && fs::exists(fs::path(path_) / "metrics.csv")) {
+    // A run written before the record was kept: its files are known by their names.
+    static const std::regex ours(
+        "(scene\\.yaml|settings\\.yaml|cosim\\.log|metrics\\.csv|checkpoints/latest\\.yaml|"
+        "checkpoints/step_[0-9]+/(manifest\\.yaml|fluid\\.h5|solid\\.h5|coupling\\.h5)|"
+        "frames/(fluid|solid)(_[0-9]+\\.h5|\\.xdmf)|frames/"
+        "failure_(fluid|solid)_step_[0-9]+\\.h5)");
+    for (const auto& name : files_now()) {
+      if (std::regex_match(name, ours)) recorded_.insert(name);
+    }
+  }
+}
+
+bool RunFolder::holds_resumable_run() const {
+  return fs::exists(fs::path(path_) / "checkpoints" / "latest.yaml");
+}
+
+bool RunFolder::holds_previous_run() const {
+  return !recorded_.empty() || fs::exists(fs::path(path_) / "metrics.csv");
+}
+
+bool RunFolder::holds_foreign(const std::string& name) const {
+  return fs::exists(fs::path(path_) / name) && !recorded_.count(name);
+}
+
+std::set<std::string> RunFolder::read_record() const {
+  std::set<std::string> names;
+  std::ifstream in(fs::path(path_) / kRecordName);
+  for (std::string line; std::getline(in, line);) {
+    if (inside(line)) names.insert(line);
+  }
+  return names;
+}
+
+std::set<std::string> RunFolder::files_now() const {
+  std::set<std::string> names;
+  std::error_code ec;
+  if (!fs::is_directory(path_, ec)) return names;
+  for (auto it = fs::recursive_directory_iterator(path_, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_symlink(ec)) {
+      if (it->is_directory(ec)) it.disable_recursion_pending();
+      continue;  // a link may lead anywhere: never ours
+    }
+    if (!it->is_regular_file(ec)) continue;
+    const std::string name = fs::relative(it->path(), path_, ec).string();
+    if (!ec && name != kRecordName) names.insert(name);
+  }
+  return names;
+}
+
+std::vector<std::string> RunFolder::clear_previous_run() {
+  std::set<fs::path> folders;
+  for (const auto& name : recorded_) {
+    std::error_code ec;
+    const fs::path file = fs::path(path_) / name;
+    if (fs::is_symlink(file, ec) || fs::is_regular_file(file, ec)) fs::remove(file, ec);
+    for (fs::path up = fs::path(name).parent_path(); !up.empty(); up = up.parent_path()) {
+      folders.insert(up);
+    }
+  }
+  // Deepest first, and only folders left empty.
+  for (auto it = folders.rbegin(); it != folders.rend(); ++it) {
+    std::error_code ec;
+    const fs::path folder = fs::path(path_) / *it;
+    if (fs::is_directory(folder, ec) && fs::is_empty(folder, ec)) fs::remove(folder, ec);
+  }
+  recorded_.clear();
+  std::error_code ec;
+  fs::remove(fs::path(path_) / kRecordName, ec);
+  std::vector<std::string> kept;
+  for (const auto& name : files_now()) {
+    if (name.rfind("frames/", 0) == 0 || name.rfind("checkpoints/", 0) == 0) kept.push_back(name);
+  }
+  return kept;
+}
+
+void RunFolder::take_snapshot() {
+  before_ = files_now();
+}
+
+void RunFolder::record_new_files() {
+  bool grew = false;
+  for (const auto& name : files_now()) {
+    if (!before_.count(name) && recorded_.insert(name).second) grew = true;
+  }
+  if (!grew) return;
+  // Written whole and renamed: a run killed mid-write leaves the previous record intact.
+  const fs::path record = fs::path(path_) / kRecordName;
+  const fs::path partial = record.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::trunc);
+    for (const auto& name : recorded_) out << name << '\n';
+  }
+  std::error_code ec;
+  fs::rename(partial, record, ec);
+}
+
+}  // namespace cosim::orchestrator
