@@ -145,7 +145,8 @@ class Validator {
         // A key without its own bound is read as a 32-bit integer.
         if (!key.upper && std::abs(*number) > kLargestPlainInteger) {
           errors_.add(node.Mark(), path,
-                      "expected an integer of at most " + std::to_string(kLargestPlainInteger) +
+                      "expected an integer of at most " +
+                          std::to_string(static_cast<long long>(kLargestPlainInteger)) +
                           " in size, found " + quote(node));
           return;
         }

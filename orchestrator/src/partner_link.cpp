@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -170,6 +171,14 @@ v1::Envelope PartnerLink::await(v1::Envelope::BodyCase expected, const std::stri
   try {
     reply = channel_.receive(timeout_, [this] { watch(); });
   } catch (const ProtocolError& e) {
+    if (e.code() == v1::Error::CODE_IO) {
+      // The connection closed: a partner that is exiting says more than the socket does.
+      for (int i = 0; i < 20 && !process_.has_exited(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+      if (process_.has_exited()) fault(process_.exit_description());
+      fault(std::string("is running but ") + e.what() + "; it most likely sent a larger one");
+    }
     fault(std::string("sent a message cosim cannot read: ") + e.what());
   }
   if (!reply) {

@@ -40,6 +40,9 @@ scene::Key full_scene_schema() {
 
 namespace {
 
+// In the run folder: the folder of the scene the run was started with (one line).
+constexpr const char* kSceneFolderFile = "scene_folder";
+
 // Set from the signal handler: the loop finishes the step, checkpoints and stops; a wait on a
 // partner that does not answer ends (PartnerLink::watch_signals).
 std::atomic<int> pending_signal{0};
@@ -110,8 +113,10 @@ std::string join(const google::protobuf::RepeatedPtrField<std::string>& items) {
 
 class Coupler {
  public:
-  Coupler(scene::Scene scene, std::string run_dir)
+  // scene_dir: where relative executables are found (the original scene's folder).
+  Coupler(scene::Scene scene, std::string run_dir, std::string scene_dir)
       : scene_(std::move(scene)),
+        scene_dir_(std::move(scene_dir)),
         run_dir_(std::move(run_dir)),
         frames_dir_(run_dir_ + "/frames"),
         checkpoints_dir_(run_dir_ + "/checkpoints"),
@@ -305,9 +310,8 @@ class Coupler {
  private:
   void start_partner(const std::string& role) {
     const auto& section = scene_.root()[role];
-    const std::string scene_dir = fs::absolute(scene_.path()).parent_path().string();
     const std::string program =
-        resolve_executable(section["executable"].as<std::string>(), scene_dir);
+        resolve_executable(section["executable"].as<std::string>(), scene_dir_);
     std::vector<std::string> arguments;
     for (const auto& a : section["arguments"]) arguments.push_back(a.as<std::string>());
 
@@ -616,6 +620,7 @@ class Coupler {
   }
 
   scene::Scene scene_;
+  std::string scene_dir_;
   std::string run_dir_, frames_dir_, checkpoints_dir_;
   std::string token_;
   PrivateFolder private_;
@@ -768,10 +773,18 @@ int run_unguarded(const RunOptions& options) {
     return kRunBadScene;
   }
 
+  // A relative executable is found from the folder of the scene the run was started with; a
+  // resumed run reads that folder from its run folder (its scene is the run's own copy).
+  std::string scene_dir = fs::absolute(scene_path).parent_path().string();
+  if (manifest) {
+    std::ifstream origin(fs::path(scene_path).parent_path() / kSceneFolderFile);
+    if (std::string recorded; origin && std::getline(origin, recorded) && !recorded.empty()) {
+      scene_dir = recorded;
+    }
+  }
   // A partner that cannot be found is a scene error: report it before anything starts.
   {
     scene::ErrorSink errors(scene_path);
-    const std::string scene_dir = fs::absolute(scene_path).parent_path().string();
     for (const char* role : {"fluid", "solid"}) {
       if (!scene->has(role)) continue;
       const YAML::Node executable = scene->root()[role]["executable"];
@@ -817,6 +830,7 @@ int run_unguarded(const RunOptions& options) {
     if (fs::absolute(scene_path) != fs::absolute(run_dir + "/scene.yaml")) {
       fs::copy_file(scene_path, run_dir + "/scene.yaml", fs::copy_options::overwrite_existing);
     }
+    std::ofstream(fs::path(run_dir) / kSceneFolderFile) << scene_dir << '\n';
   }
   setup_logging(run_dir + "/cosim.log");
   spdlog::info("cosim {}: scene {} ({}D), run folder {}", COSIM_VERSION, scene_path,
@@ -837,7 +851,7 @@ int run_unguarded(const RunOptions& options) {
 
   std::optional<Coupler> coupler;
   try {
-    coupler.emplace(std::move(*scene), run_dir);
+    coupler.emplace(std::move(*scene), run_dir, scene_dir);
     coupler->record_files_into(&folder);
     coupler->start_partners();
     coupler->initialize();

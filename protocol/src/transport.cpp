@@ -2,7 +2,9 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
+#include <optional>
 #include <thread>
 #include <vector>
 #include <zmq.hpp>
@@ -11,6 +13,7 @@ namespace cosim::protocol {
 namespace {
 
 constexpr auto kPollSlice = std::chrono::milliseconds(50);
+constexpr auto kDisconnectGrace = std::chrono::milliseconds(300);
 
 // ZeroMQ's authentication protocol (RFC 27): the library asks this handler, over an inproc
 // socket of the same context, whether a CURVE client may connect. Only the one client key
@@ -95,6 +98,38 @@ struct Channel::Impl {
   // message read; the bound side: its peer admitted) every message must follow the last.
   bool sequenced = false;
   std::uint64_t last_sequence = 0;
+  // The bound side watches its connections' events: ZeroMQ closes a connection whose message
+  // exceeds maxmsgsize without a word, and the admitted peer's close must not read as a hang.
+  zmq::socket_t monitor;
+  int last_sender_fd = -1, admitted_fd = -1;
+  std::optional<std::chrono::steady_clock::time_point> peer_gone_since;
+
+  void watch_connections() {
+    const std::string address =
+        "inproc://cosim-monitor-" + std::to_string(reinterpret_cast<std::uintptr_t>(this));
+    if (zmq_socket_monitor(socket.handle(), address.c_str(), ZMQ_EVENT_DISCONNECTED) != 0) return;
+    monitor = zmq::socket_t(context, zmq::socket_type::pair);
+    monitor.set(zmq::sockopt::linger, 0);
+    monitor.connect(address);
+  }
+
+  // True when the admitted peer's connection has been closed since the last call.
+  bool admitted_peer_disconnected() {
+    if (!monitor) return false;
+    bool gone = false;
+    while (true) {
+      zmq::message_t event, address;
+      if (!monitor.recv(event, zmq::recv_flags::dontwait)) break;
+      if (event.more()) (void)monitor.recv(address, zmq::recv_flags::dontwait);
+      if (event.size() < 6) continue;
+      std::uint16_t id = 0;
+      std::int32_t value = 0;
+      std::memcpy(&id, event.data(), 2);
+      std::memcpy(&value, static_cast<const char*>(event.data()) + 2, 4);
+      if (id == ZMQ_EVENT_DISCONNECTED && admitted_fd >= 0 && value == admitted_fd) gone = true;
+    }
+    return gone;
+  }
 
   void configure(zmq::socket_type type, std::size_t max_message_bytes) {
     max_bytes = max_message_bytes;
@@ -130,6 +165,7 @@ struct Channel::Impl {
     }
     if (frames.size() != 2) return false;  // a DEALER peer sends exactly one frame
     last_sender = std::move(sender);
+    last_sender_fd = frames[1].get(ZMQ_SRCFD);
     payload = std::move(frames[1]);
     return true;
   }
@@ -140,6 +176,10 @@ Channel::Channel(Channel&&) noexcept = default;
 Channel& Channel::operator=(Channel&&) noexcept = default;
 Channel::~Channel() {
   if (impl_) {
+    if (impl_->monitor) {
+      zmq_socket_monitor(impl_->socket.handle(), nullptr, 0);
+      impl_->monitor.close();
+    }
     impl_->socket.close();
     impl_->authenticator.reset();
   }
@@ -158,6 +198,7 @@ Channel Channel::bind(const std::string& endpoint, std::size_t max_message_bytes
     impl->socket.set(zmq::sockopt::curve_secretkey, curve->server.secret_key);
     impl->socket.set(zmq::sockopt::zap_domain, "cosim");
   }
+  impl->watch_connections();
   try {
     impl->socket.bind(endpoint);
   } catch (const zmq::error_t& e) {
@@ -193,6 +234,7 @@ const std::string& Channel::endpoint() const {
 
 void Channel::admit_last_sender() {
   impl_->admitted = impl_->last_sender;
+  impl_->admitted_fd = impl_->last_sender_fd;
   impl_->sequenced = true;  // from the admitted peer's last message on
 }
 
@@ -272,6 +314,20 @@ std::optional<v1::Envelope> Channel::receive(std::chrono::milliseconds timeout,
         if (!impl_->routed) impl_->sequenced = true;
         return envelope;
       }
+    }
+    if (impl_->admitted_peer_disconnected() && !impl_->peer_gone_since) {
+      impl_->peer_gone_since = std::chrono::steady_clock::now();
+    }
+    // The close can be reported before the peer's last messages are delivered (its last reply
+    // before it exits): those are read first, for a grace after the close.
+    if (impl_->peer_gone_since &&
+        std::chrono::steady_clock::now() - *impl_->peer_gone_since > kDisconnectGrace) {
+      throw ProtocolError(v1::Error::CODE_IO,
+                          "its connection on '" + impl_->endpoint +
+                              "' was closed: by the peer, or by ZeroMQ, which closes a "
+                              "connection whose message is larger than the limit of " +
+                              std::to_string(impl_->max_bytes) +
+                              " bytes (coupling.max_message_bytes)");
     }
     if (check) check();
   }

@@ -143,12 +143,29 @@ void jitter_velocities(const YAML::Node& region, ParticleStore<D>& p, std::size_
   }
 }
 
+// Where in the scene the particles [previous end, end) come from, for messages.
+struct Origin {
+  std::size_t end;
+  YAML::Node node;
+  std::string key;
+};
+
+std::string origin_of(const scene::Scene& scene, const std::vector<Origin>& origins,
+                      std::size_t index) {
+  for (const auto& o : origins) {
+    if (index < o.end) return scene.location(o.node, o.key);
+  }
+  return scene.path() + ": ";
+}
+
 template <int D>
-void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, double fraction) {
+void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, double fraction,
+                         const std::vector<Origin>& origins) {
   const auto& p = solver.particles();
   struct Pair {
     double ratio;
     std::uint64_t a, b;
+    std::size_t second;  // the index of b, whose place in the scene the message names
   };
   std::vector<Pair> bad;
   CellGrid<D> grid;
@@ -160,15 +177,16 @@ void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, 
       if (static_cast<std::size_t>(j) <= i) return;
       const double overlap = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
       const double ratio = overlap / (2.0 * std::min(p.radius[i], p.radius[j]));
-      if (ratio > fraction) bad.push_back({ratio, p.id[i], p.id[j]});
+      if (ratio > fraction) {
+        bad.push_back({ratio, p.id[i], p.id[j], static_cast<std::size_t>(j)});
+      }
     });
   }
-  const std::string prefix = scene.path() + ": solid: ";
   if (!bad.empty()) {
     std::sort(bad.begin(), bad.end(),
               [](const Pair& x, const Pair& y) { return x.ratio > y.ratio; });
     std::ostringstream text;
-    text << prefix << bad.size()
+    text << origin_of(scene, origins, bad.front().second) << bad.size()
          << " particle pair(s) overlap by more than max_initial_overlap = " << fraction
          << " of the smaller diameter; worst:";
     for (std::size_t k = 0; k < std::min<std::size_t>(5, bad.size()); ++k) {
@@ -181,10 +199,10 @@ void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, 
     for (const auto& plane : solver.walls().planes) {
       const double distance = (p.position[i] - plane.point).dot(plane.normal);
       if (distance < p.radius[i] * (1.0 - 2.0 * fraction)) {
-        throw DemError(prefix + "particle id " + std::to_string(p.id[i]) + " at " +
-                       to_string<D>(p.position[i]) + " is outside or inside wall '" + plane.name +
-                       "' (centre " + std::to_string(distance) + " m from it, radius " +
-                       std::to_string(p.radius[i]) + " m)");
+        throw DemError(origin_of(scene, origins, i) + "particle id " + std::to_string(p.id[i]) +
+                       " at " + to_string<D>(p.position[i]) + " is outside or inside wall '" +
+                       plane.name + "' (centre " + std::to_string(distance) +
+                       " m from it, radius " + std::to_string(p.radius[i]) + " m)");
       }
     }
     WallContact<D> c;
@@ -192,8 +210,8 @@ void check_initial_state(const scene::Scene& scene, const DemSolver<D>& solver, 
       const Vec<D> inside = p.position[i].cwiseMax(box.lo).cwiseMin(box.hi);
       if (inside == p.position[i] || (box.touch(p.position[i], p.radius[i], 0.0, c) &&
                                       c.overlap > 2.0 * fraction * p.radius[i])) {
-        throw DemError(prefix + "particle id " + std::to_string(p.id[i]) + " at " +
-                       to_string<D>(p.position[i]) + " overlaps wall '" + box.name + "'");
+        throw DemError(origin_of(scene, origins, i) + "particle id " + std::to_string(p.id[i]) +
+                       " at " + to_string<D>(p.position[i]) + " overlaps wall '" + box.name + "'");
       }
     }
   }
@@ -253,11 +271,15 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
 
   ParticleStore<D> particles;
   std::uint64_t next_id = 0;
-  for (const auto& item : solid["particles"]) {
+  std::vector<Origin> origins;
+  for (std::size_t k = 0; k < solid["particles"].size(); ++k) {
+    const YAML::Node item = solid["particles"][k];
     const auto id = item["id"].as<std::uint64_t>();
     particles.add(id, scene::as_vec<D>(item["position"]), scene::as_vec<D>(item["velocity"]),
                   item["diameter"].as<double>(), item["density"].as<double>());
     next_id = std::max(next_id, id + 1);
+    origins.push_back({particles.size(), item["position"],
+                       "solid.particles[" + std::to_string(k) + "].position"});
   }
   for (std::size_t k = 0; k < solid["fill"].size(); ++k) {
     const YAML::Node region = solid["fill"][k];
@@ -268,6 +290,7 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
     } else {
       fill_lattice<D>(scene, region, key, particles, next_id);
     }
+    origins.push_back({particles.size(), region, key});
     if (region["fixed"].as<bool>()) {
       // Kinematic: every particle of the region keeps the region's velocity (zero: glued).
       if (region["velocity_jitter"].as<double>() > 0.0) {
@@ -281,7 +304,7 @@ DemSolver<D> build_solver(const scene::Scene& scene) {
     }
   }
   DemSolver<D> solver(std::move(settings), std::move(particles), walls_from_scene<D>(scene));
-  check_initial_state<D>(scene, solver, solid["max_initial_overlap"].as<double>());
+  check_initial_state<D>(scene, solver, solid["max_initial_overlap"].as<double>(), origins);
   return solver;
 }
 

@@ -12,6 +12,7 @@ set(CASES
   fault_partner_exits
   fault_partner_hangs
   fault_other_partner_dies
+  fault_oversized_message
   fault_wrong_protocol_version
   fault_wrong_session_token
   fault_nan_in_solid_state
@@ -25,6 +26,7 @@ set(CASES
   restart_parallel_bitwise
   restart_refuses_corrupt_checkpoint
   restart_refuses_modified_scene
+  restart_finds_partners_beside_the_original_scene
   restart_checks_the_manifest_against_its_files
   restart_keeps_later_checkpoints_until_it_writes_one
   restart_dem_bitwise
@@ -47,6 +49,7 @@ set(CASES
   scene_refuses_to_mix_runs
   scene_overwrite_deletes_only_what_cosim_wrote
   scene_refuses_a_run_folder_path_too_long
+  scene_every_bad_scene_is_refused_naming_file_line_and_key
   scene_cli_refuses_bad_scene
   bench_accuracy_cost_pipeline)
 foreach(case ${CASES})

@@ -216,6 +216,15 @@ def fault_other_partner_dies(bindir):
     run.cleanup()
 
 
+def fault_oversized_message(bindir):
+    """A reply above coupling.max_message_bytes is named as such, with the sender and the
+    limit, within seconds (it once read as a 30 s timeout)."""
+    run = _fault(bindir, "fault_oversized_reply.yaml", 3, "fluid partner 'mock_fluid'",
+                 "is running but", "larger than the limit of 1000000 bytes",
+                 "coupling.max_message_bytes", "during step 3", within=10)
+    run.cleanup()
+
+
 def fault_wrong_protocol_version(bindir):
     run = _fault(bindir, "fault_wrong_version.yaml", 3, "solid partner 'mock_solid'",
                  "was refused at Hello", "protocol version 99, cosim speaks 1")
@@ -526,6 +535,23 @@ def restart_keeps_later_checkpoints_until_it_writes_one(bindir):
     run(restart=older)  # resumed for real: the later ones are replaced by its own
     run.expect_exit(0)
     check(yaml.safe_load(open(run.latest_manifest()))["step"] == 200, "did not reach the end")
+    run.cleanup()
+
+
+def restart_finds_partners_beside_the_original_scene(bindir):
+    """A partner named by a path relative to the scene is found again when the run is resumed,
+    whatever the depth of its --output folder."""
+    run = Run(bindir, "mock_pair_serial.yaml")
+    shutil.copy(os.path.join(bindir, "mock_solid"), os.path.join(run.work, "my_solid"))
+    text = open(run.scene).read()
+    check("executable: mock_solid" in text, "scene has no mock_solid")
+    open(run.scene, "w").write(text.replace("executable: mock_solid", "executable: ./my_solid"))
+    run.run_dir = os.path.join(run.work, "deep", "a", "run")
+    run("--stop-at-step", "100")
+    run.expect_exit(0)
+    run(restart=run.latest_manifest())
+    run.expect_exit(0)
+    run.expect_log("restored step 100", "my_solid")
     run.cleanup()
 
 
@@ -868,6 +894,34 @@ def scene_overwrite_deletes_only_what_cosim_wrote(bindir):
 
 
 # ---- scene ----------------------------------------------------------------------------------
+
+def scene_every_bad_scene_is_refused_naming_file_line_and_key(bindir):
+    """Each scene under scenes/bad/ holds one mistake and says in its first line how it must be
+    refused: the exit status, and the line and key the message names (the line is the one the
+    mistake is on). Nothing may be left running."""
+    folder = os.path.join(SCENES, "bad")
+    names = sorted(n for n in os.listdir(folder) if n.endswith(".yaml"))
+    check(len(names) >= 40, "only %d bad scenes" % len(names))
+    failures = []
+    for name in names:
+        path = os.path.join(folder, name)
+        with open(path, "rb") as f:
+            header = f.readline().decode()
+        m = re.match(r"# refused: exit (\d+), line (\d+), key (\S+) ", header)
+        check(m, "%s: no '# refused:' header" % name)
+        code, line, key = int(m.group(1)), int(m.group(2)), m.group(3)
+        run = Run(bindir, path)
+        result = run(timeout=60)
+        log = result.stderr
+        where = "%s:%d:" % (name, line)
+        if result.returncode != code or where not in log or (key != "-" and "key '%s'" % key not in log):
+            failures.append("%s: exit %d (expected %d), log:\n%s" % (name, result.returncode, code,
+                                                                    log[-600:]))
+        if run.partner_pids():
+            expect_no_children(run.partner_pids())
+        run.cleanup()
+    check(not failures, "\n".join(failures))
+
 
 def scene_cli_refuses_bad_scene(bindir):
     run = Run(bindir, "bad_scene_typo.yaml")

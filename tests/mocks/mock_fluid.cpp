@@ -56,6 +56,7 @@ class MockFluid : public protocol::PartnerHandler {
     stat = reply.add_stats();
     stat->set_name("momentum_y");
     stat->set_value(momentum_[1]);
+    faults_.after_step(request.step(), reply);
     return reply;
   }
 

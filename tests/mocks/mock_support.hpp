@@ -21,10 +21,10 @@ namespace cosim::mocks {
 namespace v1 = ::cosim::v1;
 
 // --exit-at-step N, --hang-at-step N, --nan-at-step N, --error-at-step N,
-// --protocol-version V, --token T, --max-dt S; and MOCK_SOLID_EXIT_AT_STEP=N in the
-// environment (for a resumed run, whose scene cannot change)
+// --oversize-at-step N (a reply of about 2 MB), --protocol-version V, --token T, --max-dt S; and
+// MOCK_SOLID_EXIT_AT_STEP=N in the environment (for a resumed run, whose scene cannot change)
 struct MockFaults {
-  std::optional<std::uint64_t> exit_at, hang_at, nan_at, error_at;
+  std::optional<std::uint64_t> exit_at, hang_at, nan_at, error_at, oversize_at;
   std::optional<std::uint32_t> protocol_version;
   std::optional<std::string> token;
   double max_dt = std::numeric_limits<double>::infinity();
@@ -46,6 +46,8 @@ struct MockFaults {
         f.nan_at = std::stoull(value);
       else if (flag == "--error-at-step")
         f.error_at = std::stoull(value);
+      else if (flag == "--oversize-at-step")
+        f.oversize_at = std::stoull(value);
       else if (flag == "--protocol-version")
         f.protocol_version = static_cast<std::uint32_t>(std::stoul(value));
       else if (flag == "--token")
@@ -69,6 +71,13 @@ struct MockFaults {
     if (error_at && step == *error_at) {
       throw protocol::PartnerFailure(v1::Error::CODE_NUMERICAL,
                                      "mock failure injected at step " + std::to_string(step));
+    }
+  }
+
+  // Called on every Advance reply.
+  void after_step(std::uint64_t step, v1::AdvanceReply& reply) const {
+    if (oversize_at && step == *oversize_at) {
+      reply.add_stats()->set_name(std::string(2000000, 'x'));
     }
   }
 
