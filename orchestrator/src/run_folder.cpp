@@ -1,9 +1,9 @@
 #include "cosim/orchestrator/run_folder.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 namespace cosim::orchestrator {
 
@@ -19,19 +19,49 @@ bool inside(const std::string& relative) {
   return std::none_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; });
 }
 
+bool all_digits(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c));
+  });
+}
+
+// The names cosim and the built-in partners gave their files before the record was kept.
+bool written_by_an_older_run(const std::string& name) {
+  static const std::set<std::string> top = {"scene.yaml", "settings.yaml", "cosim.log",
+                                            "metrics.csv", "checkpoints/latest.yaml"};
+  if (top.count(name)) return true;
+  const fs::path p(name);
+  const std::string folder = p.parent_path().string(), file = p.filename().string();
+  if (folder.rfind("checkpoints/step_", 0) == 0 && all_digits(folder.substr(17))) {
+    return file == "manifest.yaml" || file == "fluid.h5" || file == "solid.h5" ||
+           file == "coupling.h5";
+  }
+  if (folder != "frames") return false;
+  for (const std::string role : {"fluid", "solid"}) {
+    if (file == role + ".xdmf") return true;
+    if (file.rfind(role + "_", 0) == 0 && file.size() > role.size() + 4 &&
+        file.substr(file.size() - 3) == ".h5" &&
+        all_digits(file.substr(role.size() + 1, file.size() - role.size() - 4))) {
+      return true;
+    }
+    const std::string failure = "failure_" + role + "_step_";
+    if (file.rfind(failure, 0) == 0 && file.size() > failure.size() + 3 &&
+        file.substr(file.size() - 3) == ".h5" &&
+        all_digits(file.substr(failure.size(), file.size() - failure.size() - 3))) {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 RunFolder::RunFolder(std::string path) : path_(std::move(path)) {
   recorded_ = read_record();
   if (recorded_.empty() && fs::exists(fs::path(path_) / "metrics.csv")) {
     // A run written before the record was kept: its files are known by their names.
-    static const std::regex ours(
-        "(scene\\.yaml|settings\\.yaml|cosim\\.log|metrics\\.csv|checkpoints/latest\\.yaml|"
-        "checkpoints/step_[0-9]+/(manifest\\.yaml|fluid\\.h5|solid\\.h5|coupling\\.h5)|"
-        "frames/(fluid|solid)(_[0-9]+\\.h5|\\.xdmf)|frames/"
-        "failure_(fluid|solid)_step_[0-9]+\\.h5)");
     for (const auto& name : files_now()) {
-      if (std::regex_match(name, ours)) recorded_.insert(name);
+      if (written_by_an_older_run(name)) recorded_.insert(name);
     }
   }
 }

@@ -292,10 +292,7 @@ def fault_tcp_intruder_is_ignored(bindir):
     clean()
     clean.expect_exit(0)
     run = Run(bindir, "tcp_intruder.yaml")
-    proc = run.start()
-    log_path = os.path.join(run.run_dir, "cosim.log")
-    read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
-    check(_wait_for(read, lambda t: t.count(" on tcp://127.0.0.1:") == 2), "no tcp sockets")
+    proc, read = _started(run, lambda t: t.count(" on tcp://127.0.0.1:") == 2)
     endpoints = re.findall(r" on (tcp://127\.0\.0\.1:\d+)", read())
     stop, received = threading.Event(), []
     intruder = threading.Thread(target=_intrude, args=(bindir, endpoints, stop, received))
@@ -347,13 +344,21 @@ def _wait_for(proc_log, pattern, within=20.0):
     return False
 
 
-def fault_orchestrator_killed(bindir):
-    """cosim killed with SIGKILL: the kernel takes its partners down with it."""
-    run = Run(bindir, "fault_long_run.yaml")
+def _started(run, until):
+    """Starts cosim on the run and waits until its log holds `until` (a text, or a test of the
+    log); returns the process and a reader of the log."""
     proc = run.start()
     log_path = os.path.join(run.run_dir, "cosim.log")
     read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
-    check(_wait_for(read, lambda t: "checkpoint at step" in t), "run did not get going")
+    ready = until if callable(until) else (lambda t: until in t)
+    check(_wait_for(read, ready), "run did not get going: no %r" % until)
+    return proc, read
+
+
+def fault_orchestrator_killed(bindir):
+    """cosim killed with SIGKILL: the kernel takes its partners down with it."""
+    run = Run(bindir, "fault_long_run.yaml")
+    proc, read = _started(run, "checkpoint at step")
     pids = run.partner_pids(read())
     proc.kill()
     proc.wait()
@@ -364,10 +369,7 @@ def fault_orchestrator_killed(bindir):
 def fault_interrupted_writes_checkpoint(bindir):
     """SIGINT: cosim finishes the step, checkpoints, shuts the partners down, exits 130."""
     run = Run(bindir, "fault_long_run.yaml")
-    proc = run.start()
-    log_path = os.path.join(run.run_dir, "cosim.log")
-    read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
-    check(_wait_for(read, lambda t: "checkpoint at step" in t), "run did not get going")
+    proc, read = _started(run, "checkpoint at step")
     pids = run.partner_pids(read())
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=30)
@@ -383,10 +385,7 @@ def fault_signal_while_partner_hangs(bindir):
     """SIGINT while a partner hangs: cosim stops within the grace (not the 60 s timeout), exits
     130, keeps the last checkpoint (step 2) and leaves no process behind."""
     run = Run(bindir, "fault_hang_then_signal.yaml")
-    proc = run.start()
-    log_path = os.path.join(run.run_dir, "cosim.log")
-    read = lambda: open(log_path).read() if os.path.exists(log_path) else ""
-    check(_wait_for(read, lambda t: "checkpoint at step 2" in t), "run did not get going")
+    proc, read = _started(run, "checkpoint at step 2")
     pids = run.partner_pids(read())
     time.sleep(0.5)  # the fluid is now hung in step 3
     started = time.monotonic()
