@@ -13,6 +13,7 @@ set(CASES
   fault_partner_hangs
   fault_other_partner_dies
   fault_oversized_message
+  fault_implausible_stable_step
   fault_wrong_protocol_version
   fault_wrong_session_token
   fault_nan_in_solid_state

@@ -225,6 +225,17 @@ def fault_oversized_message(bindir):
     run.cleanup()
 
 
+def fault_implausible_stable_step(bindir):
+    """A stable step that is not positive, or one that would need more subcycles than the
+    protocol allows, stops the run naming the partner (it was once cast to 0 or 10^9)."""
+    run = _fault(bindir, "fault_solid_step_too_small.yaml", 3, "solid partner 'mock_solid'",
+                 "max_stable_dt is 1e-12 s", "above the 1000000 a step may have")
+    run.cleanup()
+    run = _fault(bindir, "fault_fluid_step_negative.yaml", 3, "fluid partner 'mock_fluid'",
+                 "max_stable_dt is -1 s; it must be positive")
+    run.cleanup()
+
+
 def fault_wrong_protocol_version(bindir):
     run = _fault(bindir, "fault_wrong_version.yaml", 3, "solid partner 'mock_solid'",
                  "was refused at Hello", "protocol version 99, cosim speaks 1")

@@ -176,3 +176,73 @@ TEST(Validate, AdvanceRequestRefusesArraysShorterThanTheIds) {
             std::string::npos)
       << advance_rejection(r);
 }
+
+namespace {
+
+v1::AdvanceReply advance_reply() {
+  v1::AdvanceReply r;
+  r.set_step(7);
+  r.set_time(0.008);
+  r.set_compute_seconds(0.01);
+  auto* stat = r.add_stats();
+  stat->set_name("term_seconds.viscosity");
+  stat->set_value(1.0);
+  return r;
+}
+
+std::string reply_rejection(const v1::AdvanceReply& r) {
+  try {
+    validate_advance_reply(r, 7, 0.008);
+  } catch (const ProtocolError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Validate, AdvanceReplyMustAnswerItsStep) {
+  EXPECT_EQ(reply_rejection(advance_reply()), "");
+  v1::AdvanceReply r = advance_reply();
+  r.set_step(8);
+  EXPECT_NE(reply_rejection(r).find("AdvanceReply.step is 8, the request was step 7"),
+            std::string::npos);
+  for (const double t : {0.009, std::nan("")}) {
+    r = advance_reply();
+    r.set_time(t);
+    EXPECT_NE(reply_rejection(r).find("AdvanceReply.time is"), std::string::npos) << t;
+  }
+  r = advance_reply();
+  r.set_compute_seconds(std::nan(""));
+  EXPECT_NE(reply_rejection(r).find("compute_seconds"), std::string::npos);
+}
+
+// A statistic's name becomes a column of metrics.csv: a comma or a newline once broke it.
+TEST(Validate, AdvanceReplyStatisticNamesAreColumnNames) {
+  for (const char* bad : {"a,b", "line\nbreak", "", "quote\"d"}) {
+    v1::AdvanceReply r = advance_reply();
+    r.add_stats()->set_name(bad);
+    EXPECT_NE(reply_rejection(r).find("is not a column name"), std::string::npos) << bad;
+  }
+  v1::AdvanceReply r = advance_reply();
+  r.add_stats()->set_name(std::string(65, 'x'));
+  EXPECT_NE(reply_rejection(r).find("is not a column name"), std::string::npos);
+}
+
+TEST(Validate, TheSolidsOfARunAreFixed) {
+  const v1::SolidState before = state3(3);
+  EXPECT_NO_THROW(validate_same_solids(state3(3), before));
+  EXPECT_THROW(validate_same_solids(state3(2), before), ProtocolError);
+  EXPECT_THROW(validate_same_solids(state3(0), before), ProtocolError);
+  v1::SolidState swapped = state3(3);
+  swapped.set_ids(0, 11);
+  swapped.set_ids(1, 10);
+  try {
+    validate_same_solids(swapped, before);
+    FAIL() << "a reordered state was accepted";
+  } catch (const ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("ids[0] is particle id 11, the step before id 10"),
+              std::string::npos)
+        << e.what();
+  }
+}
