@@ -124,8 +124,8 @@ std::vector<double> fraction_kept(const IsphSettings<D>& s, const Kernel<D>& ker
 namespace {
 
 // Refuses, before anything is allocated, a resolution whose particles would not fit in this
-// machine's memory (a mistyped spacing once ended in std::bad_alloc). The estimate counts the
-// regions' lattices and a box of wall layers around the tank, at the bytes per particle of a
+// machine's memory (a mistyped spacing would otherwise end in std::bad_alloc). The estimate counts
+// the regions' lattices and a box of wall layers around the tank, at the bytes per particle of a
 // step (neighbour lists and the pressure matrix dominate: about 30 neighbours in 2D, 100 in
 // 3D).
 template <int D>

@@ -13,7 +13,7 @@ namespace cosim::dem {
 namespace {
 
 // Refuses, before anything is allocated, a fill whose beads would not fit in this machine's
-// memory (a lattice of micrometre beads once ran out of time at Init instead). About 1 kB per
+// memory (a lattice of micrometre beads would otherwise outlast the Init timeout). About 1 kB per
 // bead: its state, its cell and a dozen contacts with their history.
 void check_bead_budget(const scene::Scene& scene, const YAML::Node& node, const std::string& key,
                        double beads) {

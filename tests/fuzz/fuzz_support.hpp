@@ -1,6 +1,6 @@
 // Shared by the fuzzers: a seeded generator of messages near valid ones (every field of a real
 // AdvanceRequest/Reply, then mutated: bytes flipped, cut, spliced, varints rewritten) and the
-// regression corpus under tests/fuzz/corpus/ (each file one input that once broke something).
+// regression corpus under tests/fuzz/corpus/ (each file one input that a partner must refuse).
 #pragma once
 
 #include <cstdint>

@@ -218,7 +218,7 @@ def fault_other_partner_dies(bindir):
 
 def fault_oversized_message(bindir):
     """A reply above coupling.max_message_bytes is named as such, with the sender and the
-    limit, within seconds (it once read as a 30 s timeout)."""
+    limit, within seconds (not as a timeout of the reply)."""
     run = _fault(bindir, "fault_oversized_reply.yaml", 3, "fluid partner 'mock_fluid'",
                  "is running but", "larger than the limit of 1000000 bytes",
                  "coupling.max_message_bytes", "during step 3", within=10)
@@ -227,7 +227,7 @@ def fault_oversized_message(bindir):
 
 def fault_implausible_stable_step(bindir):
     """A stable step that is not positive, or one that would need more subcycles than the
-    protocol allows, stops the run naming the partner (it was once cast to 0 or 10^9)."""
+    protocol allows, stops the run naming the partner (not a cast to 0 or 10^9 subcycles)."""
     run = _fault(bindir, "fault_solid_step_too_small.yaml", 3, "solid partner 'mock_solid'",
                  "max_stable_dt is 1e-12 s", "above the 1000000 a step may have")
     run.cleanup()
@@ -856,7 +856,7 @@ def scene_refuses_to_mix_runs(bindir):
 
 def scene_refuses_a_run_folder_path_too_long(bindir):
     """A run folder whose files could not be written is refused before anything starts (it
-    once ended in a raw filesystem error at the first checkpoint, exit 1)."""
+    would otherwise end in a raw filesystem error at the first checkpoint)."""
     run = Run(bindir, "solid_only.yaml")
     for folder, fragment in [(os.path.join(run.work, "x" * 300), "more than the file system's"),
                              (os.path.join(run.work, *(["y" * 200] * 25)), "characters long")]:

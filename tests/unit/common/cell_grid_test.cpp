@@ -47,7 +47,7 @@ TEST(CellGrid, FindsEveryNeighbour3D) {
   check_against_brute_force<3>();
 }
 
-// A NaN coordinate once made the cell-size search loop forever.
+// A NaN coordinate would make the cell-size search loop forever.
 TEST(CellGrid, RefusesAPointThatIsNotFinite) {
   for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
     std::vector<Vec<2>> points = {Vec<2>(0.0, 0.0), Vec<2>(bad, 0.5), Vec<2>(1.0, 1.0)};

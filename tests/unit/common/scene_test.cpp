@@ -66,7 +66,7 @@ TEST(Scene, UnknownKeySuggestsNearest) {
   EXPECT_NE(issue.message.find("did you mean 'density'?"), std::string::npos) << issue.message;
 }
 
-// yaml-cpp reads the first of two equal keys; the scene once ran on it without a word.
+// yaml-cpp reads the first of two equal keys: the second must not be ignored without a word.
 TEST(Scene, KeyGivenTwiceIsRefused) {
   const auto issue =
       single_issue(replace(kValid, "  density: 1000", "  density: 1000\n  density: 998"));
@@ -79,7 +79,7 @@ TEST(Scene, KeyGivenTwiceIsRefused) {
   EXPECT_EQ(in_list.key, "solid.particles[0].diameter");
 }
 
-// A byte that is not UTF-8, even in a comment, once passed the parser and broke InitRequest.
+// A byte that is not UTF-8, even in a comment, would break InitRequest (a protobuf string).
 TEST(Scene, ByteThatIsNotUtf8IsRefusedWithItsLine) {
   const auto issue = single_issue(replace(kValid, "  dt: 0.001", "  dt: 0.001  # caf\xe9 au lait"));
   EXPECT_EQ(issue.line, 5);
@@ -169,7 +169,7 @@ TEST(Scene, PlainTcpOnlyOnLoopback) {
   EXPECT_NE(issue.message.find("curve"), std::string::npos);
 }
 
-// "::1" and host names once passed the parser and failed only when the socket was bound.
+// "::1" and host names would fail only when the socket is bound.
 TEST(Scene, CouplingAddressIsAnIpv4AddressOrLocalhost) {
   for (const char* bad : {"::1", "my-host", "127.0.0", "256.0.0.1"}) {
     const auto issue = single_issue(std::string(kValid) +
@@ -184,7 +184,7 @@ TEST(Scene, CouplingAddressIsAnIpv4AddressOrLocalhost) {
   }
 }
 
-// An integer too large for the key's type once ended in a yaml-cpp message naming no key.
+// An integer too large for the key's type would end in a yaml-cpp message naming no key.
 TEST(Scene, HugeIntegerIsRefusedWithItsKey) {
   const auto issue =
       single_issue(std::string(kValid) + "checkpoint:\n  keep: 99999999999999999999\n");

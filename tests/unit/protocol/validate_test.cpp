@@ -152,7 +152,7 @@ TEST(Validate, AdvanceRequestRefusesAStepThatCannotBeTaken) {
   }
 }
 
-// Arrays shorter than the ids were once read past their end by both partners.
+// Arrays shorter than the ids would be read past their end by a partner that trusted them.
 TEST(Validate, AdvanceRequestRefusesArraysShorterThanTheIds) {
   v1::AdvanceRequest r = advance_request();
   r.mutable_solids()->mutable_x()->RemoveLast();
@@ -217,7 +217,7 @@ TEST(Validate, AdvanceReplyMustAnswerItsStep) {
   EXPECT_NE(reply_rejection(r).find("compute_seconds"), std::string::npos);
 }
 
-// A statistic's name becomes a column of metrics.csv: a comma or a newline once broke it.
+// A statistic's name becomes a column of metrics.csv: a comma or a newline would break it.
 TEST(Validate, AdvanceReplyStatisticNamesAreColumnNames) {
   for (const char* bad : {"a,b", "line\nbreak", "", "quote\"d"}) {
     v1::AdvanceReply r = advance_reply();
