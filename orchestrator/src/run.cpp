@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 
 #include <atomic>
-#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -676,76 +675,6 @@ int run(const RunOptions& options) {
 
 namespace {
 
-// Why the files of a run could not be written under `run_dir` (empty when they can): a path
-// too long for the file system would otherwise fail at the first checkpoint, mid-run.
-std::string unusable_run_folder(const std::string& run_dir) {
-  // The longest path a run writes below its folder.
-  constexpr std::size_t kDeepest = sizeof("/checkpoints/step_000000000/coupling.h5.partial");
-  const fs::path absolute = fs::absolute(run_dir);
-  for (const auto& part : absolute) {
-    if (part.string().size() > NAME_MAX) {
-      return "has a name of " + std::to_string(part.string().size()) +
-             " characters, more than the file system's " + std::to_string(NAME_MAX);
-    }
-  }
-  if (absolute.string().size() + kDeepest > PATH_MAX) {
-    return "is " + std::to_string(absolute.string().size()) +
-           " characters long: its files would pass the file system's limit of " +
-           std::to_string(PATH_MAX);
-  }
-  return "";
-}
-
-// A previous run's output is never mixed with a new one, nor deleted unless asked, and a file
-// this program did not write is never deleted. Returns an exit code when the run is refused.
-int prepare_fresh_run(RunFolder& folder, const std::string& scene_path, bool overwrite) {
-  const std::string& run_dir = folder.path();
-  if (folder.holds_resumable_run() && !overwrite) {
-    spdlog::error(
-        "run folder '{}' holds a previous run: resume it with --restart {}/checkpoints/"
-        "latest.yaml, choose another folder with --output, or replace it with --overwrite",
-        run_dir, run_dir);
-    return kRunBadScene;
-  }
-  if (folder.holds_previous_run() || folder.holds_resumable_run()) {
-    if (!folder.holds_resumable_run()) {
-      spdlog::info(
-          "run folder '{}' holds a run that stopped before its first checkpoint: its "
-          "files are replaced",
-          run_dir);
-    }
-    const auto kept = folder.clear_previous_run();
-    if (!kept.empty()) {
-      spdlog::warn(
-          "run folder '{}': {} file(s) under frames/ or checkpoints/ that cosim has no "
-          "record of writing are kept (for example '{}')",
-          run_dir, kept.size(), kept.front());
-    }
-  }
-  if (folder.holds_foreign("scene.yaml") &&
-      fs::absolute(scene_path) != fs::absolute(run_dir + "/scene.yaml")) {
-    spdlog::error(
-        "run folder '{}' holds a scene.yaml that cosim did not write; the run would "
-        "replace it with its copy of '{}': choose another folder with --output",
-        run_dir, scene_path);
-    return kRunBadScene;
-  }
-  return 0;
-}
-
-// Where a stopped run can be resumed from, or that it cannot.
-void say_last_checkpoint(const std::string& run_dir) {
-  const std::string latest = run_dir + "/checkpoints/latest.yaml";
-  if (fs::exists(latest)) {
-    spdlog::error(
-        "the run stopped; resume it from its last complete checkpoint: cosim --restart {}", latest);
-  } else {
-    spdlog::error(
-        "the run stopped before its first checkpoint: there is none to resume from; "
-        "run the scene again (into the same folder) to start afresh");
-  }
-}
-
 int run_unguarded(const RunOptions& options) {
   setup_logging("");
   std::string scene_path = options.scene_path;
@@ -809,14 +738,13 @@ int run_unguarded(const RunOptions& options) {
         options.output_directory.value_or(scene->root()["output"]["directory"].as<std::string>());
     if (run_dir.empty()) run_dir = "runs/" + fs::path(scene_path).stem().string();
   }
-  if (const std::string why = unusable_run_folder(run_dir); !why.empty()) {
+  if (const std::string why = RunFolder::path_problem(run_dir); !why.empty()) {
     spdlog::error("run folder '{}' {}; choose another with --output", run_dir, why);
     return kRunBadScene;
   }
   RunFolder folder(run_dir);
   if (!manifest) {
-    if (const int refused = prepare_fresh_run(folder, scene_path, options.overwrite))
-      return refused;
+    if (!folder.prepare_fresh_run(scene_path, options.overwrite)) return kRunBadScene;
   }
   folder.take_snapshot();
   // Whatever ends the run, the files it wrote are on the record (at each checkpoint too).
@@ -865,12 +793,12 @@ int run_unguarded(const RunOptions& options) {
   } catch (const RunInterrupted& e) {
     spdlog::warn("signal {} received: {}", pending_signal.load(), e.what());
     if (coupler) coupler->abort_partners(e.what());
-    say_last_checkpoint(run_dir);
+    folder.say_last_checkpoint();
     return kRunInterrupted;
   } catch (const PartnerFault& e) {
     spdlog::error("{}", e.what());
     if (coupler) coupler->abort_partners(e.what());
-    say_last_checkpoint(run_dir);
+    folder.say_last_checkpoint();
     return kRunPartnerFault;
   } catch (const CheckpointError& e) {
     spdlog::error("restart refused: {}", e.what());

@@ -1,7 +1,10 @@
 #include "cosim/orchestrator/run_folder.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <filesystem>
 #include <fstream>
 
@@ -149,6 +152,70 @@ void RunFolder::record_new_files() {
   }
   std::error_code ec;
   fs::rename(partial, record, ec);
+}
+
+std::string RunFolder::path_problem(const std::string& path) {
+  // The longest path a run writes below its folder.
+  constexpr std::size_t kDeepest = sizeof("/checkpoints/step_000000000/coupling.h5.partial");
+  const fs::path absolute = fs::absolute(path);
+  for (const auto& part : absolute) {
+    if (part.string().size() > NAME_MAX) {
+      return "has a name of " + std::to_string(part.string().size()) +
+             " characters, more than the file system's " + std::to_string(NAME_MAX);
+    }
+  }
+  if (absolute.string().size() + kDeepest > PATH_MAX) {
+    return "is " + std::to_string(absolute.string().size()) +
+           " characters long: its files would pass the file system's limit of " +
+           std::to_string(PATH_MAX);
+  }
+  return "";
+}
+
+bool RunFolder::prepare_fresh_run(const std::string& scene_path, bool overwrite) {
+  if (holds_resumable_run() && !overwrite) {
+    spdlog::error(
+        "run folder '{}' holds a previous run: resume it with --restart {}/checkpoints/"
+        "latest.yaml, choose another folder with --output, or replace it with --overwrite",
+        path_, path_);
+    return false;
+  }
+  if (holds_previous_run() || holds_resumable_run()) {
+    if (!holds_resumable_run()) {
+      spdlog::info(
+          "run folder '{}' holds a run that stopped before its first checkpoint: its "
+          "files are replaced",
+          path_);
+    }
+    const auto kept = clear_previous_run();
+    if (!kept.empty()) {
+      spdlog::warn(
+          "run folder '{}': {} file(s) under frames/ or checkpoints/ that cosim has no "
+          "record of writing are kept (for example '{}')",
+          path_, kept.size(), kept.front());
+    }
+  }
+  if (holds_foreign("scene.yaml") &&
+      fs::absolute(scene_path) != fs::absolute(fs::path(path_) / "scene.yaml")) {
+    spdlog::error(
+        "run folder '{}' holds a scene.yaml that cosim did not write; the run would "
+        "replace it with its copy of '{}': choose another folder with --output",
+        path_, scene_path);
+    return false;
+  }
+  return true;
+}
+
+void RunFolder::say_last_checkpoint() const {
+  if (holds_resumable_run()) {
+    spdlog::error(
+        "the run stopped; resume it from its last complete checkpoint: cosim --restart {}",
+        (fs::path(path_) / "checkpoints" / "latest.yaml").string());
+  } else {
+    spdlog::error(
+        "the run stopped before its first checkpoint: there is none to resume from; "
+        "run the scene again (into the same folder) to start afresh");
+  }
 }
 
 }  // namespace cosim::orchestrator

@@ -23,14 +23,20 @@ v1::SolidState state3(int n) {
   return s;
 }
 
-std::string rejection(const v1::SolidState& s, unsigned dim) {
+// The text of the refusal `check` throws, empty when it accepts.
+template <typename Check>
+std::string refusal(Check&& check) {
   try {
-    validate_solid_state(s, dim);
+    check();
   } catch (const ProtocolError& e) {
     EXPECT_EQ(e.code(), v1::Error::CODE_BAD_MESSAGE);
     return e.what();
   }
   return "";
+}
+
+std::string rejection(const v1::SolidState& s, unsigned dim) {
+  return refusal([&] { validate_solid_state(s, dim); });
 }
 
 }  // namespace
@@ -118,12 +124,7 @@ v1::AdvanceRequest advance_request() {
 }
 
 std::string advance_rejection(const v1::AdvanceRequest& r) {
-  try {
-    validate_advance_request(r, 3);
-  } catch (const ProtocolError& e) {
-    return e.what();
-  }
-  return "";
+  return refusal([&] { validate_advance_request(r, 3); });
 }
 
 }  // namespace
@@ -191,12 +192,7 @@ v1::AdvanceReply advance_reply() {
 }
 
 std::string reply_rejection(const v1::AdvanceReply& r) {
-  try {
-    validate_advance_reply(r, 7, 0.008);
-  } catch (const ProtocolError& e) {
-    return e.what();
-  }
-  return "";
+  return refusal([&] { validate_advance_reply(r, 7, 0.008); });
 }
 
 }  // namespace

@@ -17,6 +17,10 @@ class RunFolder {
 
   explicit RunFolder(std::string path);
 
+  // Why the files of a run could not be written under `path` (empty when they can): a path
+  // too long for the file system would otherwise fail at the first checkpoint, mid-run.
+  static std::string path_problem(const std::string& path);
+
   const std::string& path() const { return path_; }
   // A previous run left a checkpoint to resume from.
   bool holds_resumable_run() const;
@@ -29,6 +33,14 @@ class RunFolder {
   // Returns the files that stay under the folders this program writes (frames, checkpoints)
   // because the record does not name them.
   std::vector<std::string> clear_previous_run();
+
+  // Readies the folder for a new run of the scene at `scene_path`: a previous run's output is
+  // never mixed with a new one, nor deleted unless `overwrite` (or unless it has no checkpoint
+  // to resume), and a file this program did not write is never deleted. Says why and returns
+  // false when the run is refused.
+  bool prepare_fresh_run(const std::string& scene_path, bool overwrite);
+  // Logs where a stopped run can be resumed from, or that it cannot.
+  void say_last_checkpoint() const;
 
   // Remembers the files present now; record_new_files() adds the ones that appear after.
   void take_snapshot();
