@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 #include <Eigen/Eigenvalues>
 
@@ -240,55 +241,9 @@ void IsphSolver<D>::find_neighbours() {
     }
     support *= *std::max_element(smoothing_.begin(), smoothing_.end()) / kernel_.h();
   }
-  const double support_per_h = kernel_.support() / kernel_.h();
   grid_.build(p_.position, support);
-  nbrs_.start.assign(n + 1, 0);
-  std::vector<std::size_t> count(n, 0);
-  // Fluid and wall particles see everything; dummy particles need no neighbours.
-  auto visit = [&](std::size_t i, auto&& use) {
-    if (p_.is_dummy(i)) return;
-    const Vec<D> xi = p_.position[i];
-    grid_.for_each_near_point(xi, [&](int j, const Vec<D>& xj) {
-      if (static_cast<std::size_t>(j) == i) return;
-      const Vec<D> r = xi - xj;
-      const double r2 = r.squaredNorm();
-      const double reach =
-          adaptive ? support_per_h * 0.5 * (smoothing_[i] + smoothing_[static_cast<std::size_t>(j)])
-                   : support;
-      if (r2 >= reach * reach) return;
-      use(j, r, r2);
-    });
-  };
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t c = 0;
-    visit(i, [&](int, const Vec<D>&, double) { ++c; });
-    count[i] = c;
-  }
-  for (std::size_t i = 0; i < n; ++i) nbrs_.start[i + 1] = nbrs_.start[i] + count[i];
-  const std::size_t pairs = nbrs_.start[n];
-  nbrs_.index.resize(pairs);
-  nbrs_.r.resize(pairs);
-  nbrs_.w.resize(pairs);
-  nbrs_.f.resize(pairs);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = nbrs_.begin(i);
-    visit(i, [&](int j, const Vec<D>& r, double r2) {
-      const double dist = std::sqrt(r2);
-      nbrs_.index[k] = j;
-      nbrs_.r[k] = r;
-      if (adaptive) {
-        const double h = 0.5 * (smoothing_[i] + smoothing_[static_cast<std::size_t>(j)]);
-        nbrs_.w[k] = kernel_.w_at(dist, h);
-        nbrs_.f[k] = dist > 0 ? kernel_.dw_dr_at(dist, h) / dist : 0.0;
-      } else {
-        nbrs_.w[k] = kernel_.w(dist);
-        nbrs_.f[k] = dist > 0 ? kernel_.dw_dr(dist) / dist : 0.0;
-      }
-      ++k;
-    });
-  }
+  // Dummy particles need no neighbours of their own.
+  search_.find(grid_, p_.position, p_.dummy, kernel_, adaptive ? smoothing_ : no_smoothing_, nbrs_);
   seconds_.neighbours += since(t0);
 }
 
@@ -1243,7 +1198,23 @@ double IsphSolver<D>::stable_dt() const {
 }
 
 template <int D>
+void IsphSolver<D>::sort_fluid_by_cell() {
+  // Particles near in space, near in memory: the pair loops and the PPE's matrix then read a
+  // particle's neighbours from cache, where a flow that has mixed the lattice's order makes
+  // every one of them wait on memory.
+  const std::vector<Vec<D>> fluid(p_.position.begin(),
+                                  p_.position.begin() + static_cast<long>(p_.fluid_count));
+  grid_.build(fluid, kernel_.support());
+  const std::vector<int>& order = grid_.cell_order();
+  if (std::is_sorted(order.begin(), order.end())) return;
+  p_.permute_fluid(order);
+  p_.permute(eddy_viscosity_, order);
+  ppe_.forget_preconditioner();  // its hierarchy numbers the rows of the old order
+}
+
+template <int D>
 void IsphSolver<D>::step(double dt) {
+  if (steps_ % kSortInterval == 0) sort_fluid_by_cell();
   find_neighbours();
   auto t0 = Clock::now();
   if (porous()) terms_.time("porosity", [&] { update_porosity(); });
@@ -1307,11 +1278,13 @@ void IsphSolver<D>::write_state(io::StateWriter& file) const {
 
 template <int D>
 void IsphSolver<D>::read_state(const io::StateReader& file) {
+  const std::vector<std::uint64_t> ids = file.u64s("ids");
   if (file.integer("dimension") != D ||
       static_cast<std::size_t>(file.integer("fluid_count")) != p_.fluid_count ||
-      file.u64s("ids") != p_.id) {
+      ids.size() != p_.size()) {
     throw IsphError("checkpoint '" + file.path() + "' holds other particles than the scene");
   }
+  if (ids != p_.id) take_order_of(ids, file.path());
   time_ = file.number("time");
   steps_ = static_cast<std::uint64_t>(file.integer("steps"));
   unflatten<D>(file.doubles("position"), p_.position, "position", file.path());
@@ -1341,6 +1314,30 @@ void IsphSolver<D>::read_state(const io::StateReader& file) {
   if (!porosity.empty()) p_.porosity = std::move(porosity);
   p_.mass = mass;
   p_.velocity = velocity;
+}
+
+template <int D>
+void IsphSolver<D>::take_order_of(const std::vector<std::uint64_t>& ids, const std::string& path) {
+  // The run sorts its fluid by cell (sort_fluid_by_cell): a checkpoint holds the scene's fluid
+  // in another order, and its boundary in the scene's.
+  const auto refuse = [&] {
+    throw IsphError("checkpoint '" + path + "' holds other particles than the scene");
+  };
+  std::unordered_map<std::uint64_t, int> index;
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) index.emplace(p_.id[i], static_cast<int>(i));
+  std::vector<int> order(p_.fluid_count);
+  std::vector<std::uint8_t> taken(p_.fluid_count, 0);
+  for (std::size_t i = 0; i < p_.fluid_count; ++i) {
+    const auto it = index.find(ids[i]);
+    if (it == index.end() || taken[static_cast<std::size_t>(it->second)]) refuse();
+    taken[static_cast<std::size_t>(it->second)] = 1;
+    order[i] = it->second;
+  }
+  if (!std::equal(ids.begin() + static_cast<long>(p_.fluid_count), ids.end(),
+                  p_.id.begin() + static_cast<long>(p_.fluid_count)))
+    refuse();
+  p_.permute_fluid(order);
+  p_.permute(eddy_viscosity_, order);
 }
 
 template class IsphSolver<2>;

@@ -95,10 +95,9 @@ std::pair<Bounds, double> run_at_rest(validation::CoupledRun<2>& run, const scen
 }
 
 // The beads enter the surface at up to v = sqrt(2 g h), h the fall of the cloud's top bead. The
-// bound is that of the jet of beads, 10 (rho g H + rho v^2 / 2). The peak comes where the first
-// beads enter, as a pressure impulse of order rho v d spread over one step, so it grows like
-// 1 / dt (seed 1 by hand: 7.9 / 9.6 / 15.9 kPa at dt = 2e-4 / 1e-4 / 5e-5 s, an impulse of 1.6 /
-// 0.96 / 0.80 Pa s against rho v d = 2.5 Pa s): the bound holds at this scene's step.
+// peak pressure comes where the first beads enter: in incompressible water a bead that enters
+// gives the water around it a pressure impulse of order rho v d, delivered within the step, so
+// the peak is bounded by rho v d / dt above the hydrostatic pressure (and grows like 1 / dt).
 TEST(CoupledHardCases, BeadCloudFallsIntoStillWater) {
   const auto scene = load_hard_case("bead_cloud_into_water.yaml");
   validation::CoupledRun<2> run(scene);
@@ -118,8 +117,7 @@ TEST(CoupledHardCases, BeadCloudFallsIntoStillWater) {
       entry_speed);
   EXPECT_LT(lowest, water_depth) << "the beads never entered the water";
   EXPECT_LT(b.worst_density, 0.01);
-  EXPECT_LT(b.worst_pressure,
-            10.0 * (rho * g * water_depth + 0.5 * rho * entry_speed * entry_speed));
+  EXPECT_LT(b.worst_pressure, rho * g * water_depth + rho * entry_speed * d / dt);
   // Energy of water plus beads (per unit depth: a bead counts E / d, the slab it stands for)
   // never above its start: drag, viscosity and contacts only dissipate.
   EXPECT_LT(b.total_energy_rise, 0.01 * e0.beads_released / d);

@@ -36,8 +36,12 @@ double run_isolated_droplets(const validation::SceneEdits& edits) {
   const auto scene = stability::load_hard_case("isolated_droplets.yaml", edits);
   auto fluid = isph::build_solver<2>(scene);
   const auto& p = fluid.particles();
-  const std::size_t droplet = nearest(p, Vec<2>(0.025, 0.15));
-  const std::uint64_t droplet_id = p.id[droplet];
+  const std::uint64_t droplet_id = p.id[nearest(p, Vec<2>(0.025, 0.15))];
+  // The solver sorts its particles in space: the droplet is followed by its id.
+  const auto droplet_index = [&] {
+    return static_cast<std::size_t>(std::find(p.id.begin(), p.id.end(), droplet_id) - p.id.begin());
+  };
+  std::size_t droplet = droplet_index();
   const double g = 9.81, rho = 1000.0, pool = 0.03, top = 0.15;
   // The fastest impact: the droplet after falling from 0.15 m to the pool.
   const double impact_speed = std::sqrt(2.0 * g * (top - pool));
@@ -52,10 +56,7 @@ double run_isolated_droplets(const validation::SceneEdits& edits) {
   while (fluid.time() < 0.2 - 1e-12) {
     const double dt = std::min(1e-3, fluid.stable_dt());
     fluid.step(dt);
-    if (p.id[droplet] != droplet_id) {
-      ADD_FAILURE() << "particles are reordered";
-      return 1.0;
-    }
+    droplet = droplet_index();
     v -= g * dt;
     y += v * dt;
     if (y > pool + 0.02) {  // well above the pool: alone

@@ -91,7 +91,7 @@ TEST(DamBreak, FrontMatchesMartinMoyceAndVolumeIsKept) {
   double mass = 0.0;
   for (std::size_t i = 0; i < n; ++i) mass += fluid.particles().mass[i];
   EXPECT_EQ(fluid.particles().fluid_count, n);
-  EXPECT_EQ(mass, mass0);
+  EXPECT_NEAR(mass, mass0, 1e-12 * mass0);  // the same masses, summed in another order
   EXPECT_LT(worst_density, 5e-3) << "mean interior density error reached " << worst_density;
   std::printf("dam break: largest mean interior density error %.2f %%\n", 100 * worst_density);
   // Martin & Moyce, a = 2.25 in: Z at T = 1.22, 2.00, 2.55.
@@ -426,8 +426,8 @@ void check_seepage_against_the_model(const cosim::scene::Scene& scene) {
                                       : "Eq. 6",
       fall, model_fall, 100.0 * fall / model_fall, -u, 100 * worst_density);
   EXPECT_EQ(p.fluid_count, n);
-  EXPECT_LT(worst_density, 0.005);  // the volume within 0.5 % over every validation run
-  EXPECT_EQ(mass, mass0);
+  EXPECT_LT(worst_density, 0.005);          // the volume within 0.5 % over every validation run
+  EXPECT_NEAR(mass, mass0, 1e-12 * mass0);  // the same masses, summed in another order
   EXPECT_NEAR(fall, model_fall, 0.1 * model_fall);
 }
 

@@ -29,28 +29,54 @@ class CellGrid {
     for_each_in_block(p, [&](long k) { visit(sorted_[k], sorted_points_[k]); });
   }
 
+  // The same points as runs of consecutive ones: visit(indices, points, count) per run, so that
+  // a caller's loop over a run reads contiguous memory.
+  template <typename Visit>
+  void for_each_near_run(const Vec<D>& p, Visit&& visit) const {
+    for_each_span(p, [&](long first, long last) {
+      visit(sorted_.data() + first, sorted_points_.data() + first, last - first);
+    });
+  }
+
+  // How many points the visits above see.
+  std::size_t count_near(const Vec<D>& p) const {
+    long count = 0;
+    for_each_span(p, [&](long first, long last) { count += last - first; });
+    return static_cast<std::size_t>(count);
+  }
+
   double cell_size() const { return cell_; }
+  // The point indices ordered by cell (row by row, x fastest), each cell's in input order.
+  const std::vector<int>& cell_order() const { return sorted_; }
 
  private:
-  // Calls visit(k) for the cell-ordered slots k of the cells around `p`.
+  // Calls visit(first, last) for the runs [first, last) of cell-ordered slots that make up the
+  // cells around `p` (one run per row of cells).
   template <typename Visit>
-  void for_each_in_block(const Vec<D>& p, Visit&& visit) const {
+  void for_each_span(const Vec<D>& p, Visit&& visit) const {
     Eigen::Array<long, D, 1> c = cell_of(p);
     Eigen::Array<long, D, 1> lo = (c - 1).max(0);
     Eigen::Array<long, D, 1> hi = (c + 1).min(dims_ - 1);
     if constexpr (D == 2) {
       for (long y = lo(1); y <= hi(1); ++y) {
         const long row = y * dims_(0);
-        for (long k = start_[row + lo(0)]; k < start_[row + hi(0) + 1]; ++k) visit(k);
+        visit(start_[row + lo(0)], start_[row + hi(0) + 1]);
       }
     } else {
       for (long z = lo(2); z <= hi(2); ++z) {
         for (long y = lo(1); y <= hi(1); ++y) {
           const long row = (z * dims_(1) + y) * dims_(0);
-          for (long k = start_[row + lo(0)]; k < start_[row + hi(0) + 1]; ++k) visit(k);
+          visit(start_[row + lo(0)], start_[row + hi(0) + 1]);
         }
       }
     }
+  }
+
+  template <typename Visit>
+  void for_each_in_block(const Vec<D>& p, Visit&& visit) const {
+    for_each_span(p, [&](long first, long last) {
+      for (long k = first; k < last; ++k) visit(k);
+    });
   }
 
   Eigen::Array<long, D, 1> cell_of(const Vec<D>& p) const {

@@ -33,6 +33,28 @@ struct FluidParticles {
   bool is_fluid(std::size_t i) const { return i < fluid_count; }
   bool is_dummy(std::size_t i) const { return dummy[i] != 0; }
 
+  // Reorders the fluid particles: fluid particle i becomes the one that was order[i] (a
+  // permutation of [0, fluid_count)); the boundary keeps its indices.
+  void permute_fluid(const std::vector<int>& order) {
+    permute(id, order);
+    permute(position, order);
+    permute(velocity, order);
+    permute(mass, order);
+    permute(pressure, order);
+    permute(density, order);
+    permute(porosity, order);
+    permute(free_surface, order);
+    permute(moving_wall, order);
+    permute(dummy, order);
+    permute(anchor, order);
+  }
+  template <typename T>
+  void permute(std::vector<T>& values, const std::vector<int>& order) const {
+    std::vector<T> old(values.begin(), values.begin() + static_cast<long>(fluid_count));
+    for (std::size_t i = 0; i < fluid_count; ++i)
+      values[i] = old[static_cast<std::size_t>(order[i])];
+  }
+
   void add(std::uint64_t particle_id, const Vec<D>& x, const Vec<D>& v, double m, int wall = -1,
            bool is_dummy = false) {
     dummy.push_back(is_dummy);

@@ -21,6 +21,7 @@
 #include "cosim/isph/fluid_particles.hpp"
 #include "cosim/isph/kernel.hpp"
 #include "cosim/isph/neighbour_list.hpp"
+#include "cosim/isph/neighbour_search.hpp"
 #include "cosim/isph/particle_shifting.hpp"
 #include "cosim/isph/porous_zones.hpp"
 #include "cosim/isph/pressure_poisson_solver.hpp"
@@ -203,6 +204,11 @@ class IsphSolver {
   void read_state(const io::StateReader& file);
 
  private:
+  // Every kSortInterval steps, so that the PPE keeps its multigrid hierarchy in between.
+  static constexpr std::uint64_t kSortInterval = 50;
+  void sort_fluid_by_cell();
+  // Puts the fluid in the order of a checkpoint's ids, a permutation of the scene's.
+  void take_order_of(const std::vector<std::uint64_t>& ids, const std::string& path);
   void find_neighbours();
   void update_porosity();
   void update_exchange();
@@ -248,6 +254,7 @@ class IsphSolver {
   Kernel<D> kernel_;
   ParticleShifting<D> shifting_;
   CellGrid<D> grid_;
+  NeighbourSearch<D> search_;
   PressurePoissonSolver ppe_;
   ZonePorosity<D> zones_;  // the porous zones' porosity at a point
   std::optional<SolidInteraction<D>> interaction_;
