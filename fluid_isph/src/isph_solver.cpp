@@ -471,13 +471,17 @@ void IsphSolver<D>::update_density_and_surface() {
     // truncated, the smallest eigenvalue of its moment matrix below 0.75 (about 0.48 in a flat
     // surface's top row, 0.9 in the row below, 0.85-0.97 inside a jittered lattice; Marrone et
     // al. 2010 use the same bound).
-    // And a particle whose kernel is nearly empty is surface however dense: a clump of a few
-    // particles squeezed together in a splash read as interior, and its pressure went to 1 MPa.
+    // And in clear water a particle with less than half a lattice's neighbours is surface by
+    // the same bound however dense: a clump of a few particles squeezed together in a splash
+    // reads as interior, and its pressure goes to 0.3-1 MPa and throws the clump apart at tens
+    // of m/s. Fluid thinned by solids has fewer neighbours too; there only a nearly empty
+    // kernel (below 0.2) makes surface, or the packed bed's flow through its beads slows by a
+    // tenth.
     const std::size_t neighbours = nbrs_.end(i) - nbrs_.begin(i);
     if (at_surface) {
       at_surface = smallest_moment_eigenvalue(i) < 0.75;
     } else if (neighbours < lattice_neighbours_ / 2) {
-      at_surface = smallest_moment_eigenvalue(i) < 0.2;
+      at_surface = smallest_moment_eigenvalue(i) < (p_.porosity[i] < 1.0 ? 0.2 : 0.75);
     }
     p_.free_surface[i] = at_surface;
     // The SPH sums weight each neighbour by its volume m / rho. Inside, the kernel density keeps
