@@ -20,6 +20,7 @@ gtest_discover_tests(dem_tests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 30)
 add_executable(isph_tests isph/kernel_test.cpp isph/solid_interaction_test.cpp isph/term_times_test.cpp
                           isph/scene_setup_test.cpp isph/pressure_poisson_solver_test.cpp
                           isph/boundary_pressure_test.cpp isph/wall_force_test.cpp
-                          isph/particle_shifting_test.cpp isph/porous_zones_test.cpp)
+                          isph/particle_shifting_test.cpp isph/porous_zones_test.cpp
+                          isph/checkpoint_order_test.cpp)
 target_link_libraries(isph_tests PRIVATE isph_core isph_schema GTest::gtest_main)
 gtest_discover_tests(isph_tests TEST_PREFIX "isph." DISCOVERY_TIMEOUT 30)
