@@ -1211,9 +1211,14 @@ void IsphSolver<D>::sort_fluid_by_cell() {
   grid_.build(fluid, kernel_.support());
   const std::vector<int>& order = grid_.cell_order();
   if (std::is_sorted(order.begin(), order.end())) return;
-  p_.permute_fluid(order);
-  p_.permute(eddy_viscosity_, order);
+  reorder_fluid(order);
   ppe_.forget_preconditioner();  // its hierarchy numbers the rows of the old order
+}
+
+template <int D>
+void IsphSolver<D>::reorder_fluid(const std::vector<int>& order) {
+  p_.permute_fluid(order);
+  p_.permute(eddy_viscosity_, order);  // the only per-particle state the solver keeps itself
 }
 
 template <int D>
@@ -1340,8 +1345,7 @@ void IsphSolver<D>::take_order_of(const std::vector<std::uint64_t>& ids, const s
   if (!std::equal(ids.begin() + static_cast<long>(p_.fluid_count), ids.end(),
                   p_.id.begin() + static_cast<long>(p_.fluid_count)))
     refuse();
-  p_.permute_fluid(order);
-  p_.permute(eddy_viscosity_, order);
+  reorder_fluid(order);
 }
 
 template class IsphSolver<2>;

@@ -29,16 +29,16 @@ void NeighbourSearch<D>::find(const CellGrid<D>& grid, const std::vector<Vec<D>>
     std::size_t m = 0;
     for (std::size_t i = first; i < last; ++i) {
       if (skip[i] == 0) {
-        const std::size_t room = m + grid.count_near(position[i]);
-        if (block.index.size() < room) {
-          block.index.resize(2 * room);
-          block.r.resize(2 * room);
-          block.r2.resize(2 * room);
-        }
         const Vec<D> xi = position[i];
         const int self = static_cast<int>(i);
         const double hi = adaptive ? smoothing[i] : 0.0;
         grid.for_each_near_run(xi, [&](const int* index, const Vec<D>* x, long count) {
+          if (const std::size_t room = m + static_cast<std::size_t>(count);
+              block.index.size() < room) {  // every candidate of the run is written
+            block.index.resize(2 * room);
+            block.r.resize(2 * room);
+            block.r2.resize(2 * room);
+          }
           for (long c = 0; c < count; ++c) {
             const Vec<D> r = xi - x[c];
             const double r2 = r.squaredNorm();

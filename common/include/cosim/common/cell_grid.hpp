@@ -38,13 +38,6 @@ class CellGrid {
     });
   }
 
-  // How many points the visits above see.
-  std::size_t count_near(const Vec<D>& p) const {
-    long count = 0;
-    for_each_span(p, [&](long first, long last) { count += last - first; });
-    return static_cast<std::size_t>(count);
-  }
-
   double cell_size() const { return cell_; }
   // The point indices ordered by cell (row by row, x fastest), each cell's in input order.
   const std::vector<int>& cell_order() const { return sorted_; }

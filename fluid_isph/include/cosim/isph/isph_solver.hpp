@@ -207,6 +207,7 @@ class IsphSolver {
   // Every kSortInterval steps, so that the PPE keeps its multigrid hierarchy in between.
   static constexpr std::uint64_t kSortInterval = 50;
   void sort_fluid_by_cell();
+  void reorder_fluid(const std::vector<int>& order);  // FluidParticles::permute_fluid's order
   // Puts the fluid in the order of a checkpoint's ids, a permutation of the scene's.
   void take_order_of(const std::vector<std::uint64_t>& ids, const std::string& path);
   void find_neighbours();
