@@ -6,7 +6,8 @@ target_link_libraries(isph_schema PUBLIC cosim_common)
 
 add_library(isph_core src/isph_solver.cpp src/pressure_poisson_solver.cpp src/scene_setup.cpp
                       src/particle_shifting.cpp src/wall_faces.cpp src/neighbour_search.cpp
-                      src/solid_interaction.cpp src/hypre_amg_pcg.cpp)
+                      src/solid_interaction.cpp src/hypre_amg_pcg.cpp
+                      src/probes.cpp)
 target_include_directories(isph_core PUBLIC include)
 target_link_libraries(isph_core PUBLIC cosim_common Eigen3::Eigen OpenMP::OpenMP_CXX
                       SuiteSparse::cholmod SuiteSparse::umfpack)

@@ -4,6 +4,7 @@ add_library(cosim_orchestrator
   src/partner_link.cpp
   src/checkpoint.cpp
   src/reporting.cpp
+  src/probe_recorder.cpp
   src/run_folder.cpp
   src/run.cpp)
 target_include_directories(cosim_orchestrator PUBLIC include)

@@ -18,8 +18,9 @@ add_library(cosim_protocol
   src/codec.cpp
   src/validate.cpp
   src/transport.cpp
-  src/partner.cpp)
+  src/partner.cpp
+  src/probes.cpp)
 target_include_directories(cosim_protocol PUBLIC include ${PROTO_GEN})
-target_link_libraries(cosim_protocol PUBLIC protobuf::libprotobuf cppzmq)
+target_link_libraries(cosim_protocol PUBLIC protobuf::libprotobuf cppzmq cosim_common)
 # Generated code is not ours to keep warning-free.
 set_source_files_properties(${PROTO_GEN}/cosim.pb.cc PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter;-w")

@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 
+#include "cosim/common/probes.hpp"
 #include "cosim/common/scene.hpp"
 
 namespace cosim::scene {
@@ -238,11 +239,13 @@ Key scene_schema(Key fluid_section, Key solid_section) {
                           coupling_section(),
                           output_section(),
                           checkpoint_section(),
+                          probes::probes_section(),
                       })
       .meaning(
           "A scene describes one whole run. Omit `fluid` and no fluid process starts; "
           "omit `solid` and no solid process starts.")
       .checked([](const YAML::Node& node, const std::string&, ErrorSink& errors) {
+        probes::check_probes_against_scene(node, errors);
         if (!node["fluid"] && !node["solid"]) {
           errors.add(node.Mark(), "", "the scene has neither a 'fluid' nor a 'solid' section");
         }

@@ -7,8 +7,10 @@
 
 #include "cosim/common/hdf5_io.hpp"
 #include "cosim/common/scene_sections.hpp"
+#include "cosim/isph/probes.hpp"
 #include "cosim/isph/scene_schema.hpp"
 #include "cosim/isph/scene_setup.hpp"
+#include "cosim/protocol/probes.hpp"
 #include "cosim/protocol/session_partner.hpp"
 #include "cosim/protocol/validate.hpp"
 
@@ -79,6 +81,12 @@ class SessionD : public protocol::PartnerSession {
       }
       solver_.refresh_exchange();
     }
+    probes_ = protocol::PartnerProbes(request.probes(), D);
+    for (const auto& probe : probes_.all()) {
+      if (!probes::measured_by_fluid(probe))
+        throw PartnerFailure(v1::Error::CODE_BAD_SCENE,
+                             "isph does not measure " + probes::kind_name(probe.kind) + " probes");
+    }
     output_dir_ = output_dir;
     frames_.emplace(output_dir, "fluid", D);
     write_frame(0);
@@ -87,6 +95,7 @@ class SessionD : public protocol::PartnerSession {
     reply.set_particle_count(solver_.particles().fluid_count);
     *reply.mutable_forces() = forces_of<D>(solids, solver_);
     for (const auto& term : solver_.active_terms()) reply.add_active_terms(term);
+    probes_.sample_all(measure(), reply.mutable_probes());
     if (relaxed) {
       reply.add_active_terms(
           "initial particle relaxation around the solids: " + std::to_string(relaxed->iterations) +
@@ -113,6 +122,7 @@ class SessionD : public protocol::PartnerSession {
     reply.set_time(request.time() + request.dt());
     reply.set_max_stable_dt(solver_.stable_dt());
     *reply.mutable_forces() = forces_of<D>(request.solids(), solver_);
+    probes_.sample(request.sample_probes(), measure(), reply.mutable_probes());
     const IsphStepStats& st = solver_.last_stats();
     const IsphPhaseSeconds& after = solver_.phase_seconds();
     auto stat = [&](const char* name, double value) { protocol::add_stat(reply, name, value); };
@@ -162,6 +172,10 @@ class SessionD : public protocol::PartnerSession {
   }
 
  private:
+  protocol::PartnerProbes::Measure measure() const {
+    return [this](const probes::Probe& probe) { return measure_probe(solver_, probe); };
+  }
+
   void take_solids(const v1::SolidState& solids) {
     try {
       solver_.set_solids(sample_of<D>(solids));
@@ -215,6 +229,7 @@ class SessionD : public protocol::PartnerSession {
   }
 
   IsphSolver<D> solver_;
+  protocol::PartnerProbes probes_;
   std::string output_dir_;
   std::optional<io::FrameWriter> frames_;
 };
@@ -245,7 +260,8 @@ int main() {
   identity.role = cosim::v1::ROLE_FLUID;
   identity.code_name = "isph";
   identity.code_version = "0.1.0";
-  identity.capabilities = {"checkpoint", "moving-walls", "porous-zones", "solid-coupling"};
+  identity.capabilities = {"checkpoint", "moving-walls", "porous-zones", "solid-coupling",
+                           cosim::protocol::kProbesCapability};
   cosim::protocol::SessionPartner partner(cosim::isph::make_session);
   return cosim::protocol::serve_partner(identity, partner);
 }

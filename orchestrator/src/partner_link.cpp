@@ -83,6 +83,7 @@ void PartnerLink::handshake(const std::string& session_token) {
   const auto& h = hello.hello();
   if (!h.code_name().empty()) code_name_ = h.code_name();
   code_version_ = h.code_version();
+  capabilities_.assign(h.capabilities().begin(), h.capabilities().end());
   auto refuse = [&](v1::Error::Code code, const std::string& text) {
     send_refusal(code, text);
     fault("was refused at Hello: " + text);
@@ -101,6 +102,10 @@ void PartnerLink::handshake(const std::string& session_token) {
   welcome.mutable_welcome()->set_protocol_version(protocol::kProtocolVersion);
   welcome.mutable_welcome()->set_orchestrator_version(COSIM_VERSION);
   send(std::move(welcome));
+}
+
+bool PartnerLink::offers(const std::string& capability) const {
+  return std::find(capabilities_.begin(), capabilities_.end(), capability) != capabilities_.end();
 }
 
 v1::Envelope PartnerLink::await_hello(const std::string& session_token) {

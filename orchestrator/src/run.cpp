@@ -24,8 +24,10 @@
 #include "cosim/isph/scene_schema.hpp"
 #include "cosim/orchestrator/checkpoint.hpp"
 #include "cosim/orchestrator/partner_link.hpp"
+#include "cosim/orchestrator/probe_recorder.hpp"
 #include "cosim/orchestrator/reporting.hpp"
 #include "cosim/orchestrator/run_folder.hpp"
+#include "cosim/protocol/probes.hpp"
 #include "cosim/protocol/validate.hpp"
 
 namespace cosim::orchestrator {
@@ -119,7 +121,8 @@ class Coupler {
         run_dir_(std::move(run_dir)),
         frames_dir_(run_dir_ + "/frames"),
         checkpoints_dir_(run_dir_ + "/checkpoints"),
-        token_(random_hex(16)) {
+        token_(random_hex(16)),
+        probes_(scene_) {
     const auto& root = scene_.root();
     t_end_ = root["time"]["end"].as<double>();
     dt_max_ = root["time"]["dt"].as<double>();
@@ -171,6 +174,10 @@ class Coupler {
         protocol::validate_solid_state(solids_, static_cast<unsigned>(scene_.dimension()));
       });
       solid_dt_ = solid_->checked_stable_dt(reply.init_reply().max_stable_dt());
+      solid_start_samples_ = reply.init_reply().probes();
+      checked(*solid_, [&] {
+        protocol::validate_probe_samples(solid_start_samples_, probes_.for_solid(), dimension());
+      });
       spdlog::info("solid: {} particles; active terms: {}", reply.init_reply().particle_count(),
                    join(reply.init_reply().active_terms()));
     } else {
@@ -183,6 +190,10 @@ class Coupler {
       forces_ = reply.init_reply().forces();
       checked(*fluid_, [&] { protocol::validate_solid_forces(forces_, solids_); });
       fluid_dt_ = fluid_->checked_stable_dt(reply.init_reply().max_stable_dt());
+      fluid_start_samples_ = reply.init_reply().probes();
+      checked(*fluid_, [&] {
+        protocol::validate_probe_samples(fluid_start_samples_, probes_.for_fluid(), dimension());
+      });
       spdlog::info("fluid: {} particles; active terms: {}", reply.init_reply().particle_count(),
                    join(reply.init_reply().active_terms()));
     } else {
@@ -254,12 +265,21 @@ class Coupler {
     step_ = manifest.step;
     time_ = manifest.time;
     time_compensation_ = data.time_compensation;
+    restored_ = true;
     spdlog::info("restored step {} at t = {} s from the checkpoint", step_, time_);
   }
 
   // Returns true when the scene's end time was reached.
   bool run(std::optional<std::uint64_t> stop_at_step) {
     MetricsCsv metrics(run_dir_ + "/metrics.csv", step_);
+    if (!probes_.empty()) {
+      probes_.open(run_dir_ + "/probes.csv", restored_, step_);
+      probes_.schedule_from(time_);
+      if (!restored_) {
+        probes_.record(step_, time_, probes_.all(), fluid_ ? &fluid_start_samples_ : nullptr,
+                       solid_ ? &solid_start_samples_ : nullptr, solids_);
+      }
+    }
     Progress progress(Progress::mode_from(scene_.root()["output"]["progress"].as<std::string>()),
                       time_, t_end_);
     next_frame_ = next_multiple(frame_interval_);
@@ -373,8 +393,20 @@ class Coupler {
     init->set_scene_yaml(scene_.text());
     init->set_output_dir(fs::absolute(frames_dir_).string());
     init->set_threads(scene_.root()[role]["threads"].as<std::uint32_t>());
+    const PartnerLink& link = role == "fluid" ? *fluid_ : *solid_;
+    const auto& measured = role == "fluid" ? probes_.for_fluid() : probes_.for_solid();
+    if (!measured.empty() && !link.offers(protocol::kProbesCapability)) {
+      throw std::runtime_error(fmt::format(
+          "the scene's probe '{}' needs the {} partner to measure it, and {} does not announce "
+          "the '{}' capability (docs/protocol.md, \"Probes\"); remove the probe or use a {} "
+          "partner that measures probes",
+          measured.front()->name, role, link.describe(), protocol::kProbesCapability, role));
+    }
+    for (const auto* probe : measured) *init->add_probes() = protocol::probe_message(*probe);
     return envelope;
   }
+
+  unsigned dimension() const { return static_cast<unsigned>(scene_.dimension()); }
 
   std::vector<PartnerLink*> links() {
     std::vector<PartnerLink*> out;
@@ -479,12 +511,14 @@ class Coupler {
     a->set_dt(dt);
     a->set_subcycles(subcycles);
     a->set_write_frame(frame);
+    const ProbeRecorder::Due due = probes_.due(time_, dt);
 
     StepTimings timings;
     std::optional<v1::AdvanceReply> fluid_reply, solid_reply;
     auto fluid_request = [&] {
       v1::Envelope r = request;
       *r.mutable_advance()->mutable_solids() = solids_;
+      for (const auto* probe : due.fluid) r.mutable_advance()->add_sample_probes(probe->id);
       fluid_->send(std::move(r));
     };
     auto fluid_answer = [&] {
@@ -492,11 +526,13 @@ class Coupler {
       checked(*fluid_, [&] {
         protocol::validate_advance_reply(*fluid_reply, step_, time_ + dt);
         protocol::validate_solid_forces(fluid_reply->forces(), solids_);
+        protocol::validate_probe_samples(fluid_reply->probes(), due.fluid, dimension());
       });
     };
     auto solid_request = [&](const v1::SolidForces& forces) {
       v1::Envelope r = request;
       *r.mutable_advance()->mutable_forces() = forces;
+      for (const auto* probe : due.solid) r.mutable_advance()->add_sample_probes(probe->id);
       solid_->send(std::move(r));
     };
     auto solid_answer = [&] {
@@ -506,6 +542,7 @@ class Coupler {
         protocol::validate_solid_state(solid_reply->solids(),
                                        static_cast<unsigned>(scene_.dimension()));
         protocol::validate_same_solids(solid_reply->solids(), solids_);
+        protocol::validate_probe_samples(solid_reply->probes(), due.solid, dimension());
       });
     };
     if (parallel_) {
@@ -542,6 +579,10 @@ class Coupler {
     metrics.row(step_, time_ + dt, dt, subcycles, timings,
                 fluid_reply ? &fluid_reply->stats() : nullptr,
                 solid_reply ? &solid_reply->stats() : nullptr);
+    if (due.any()) {
+      probes_.record(step_ + 1, time_ + dt, due, fluid_reply ? &fluid_reply->probes() : nullptr,
+                     solid_reply ? &solid_reply->probes() : nullptr, solids_);
+    }
     for (auto* link : links()) link->set_last_completed(step_, true);
     // Compensated (Kahan) sum: 10^6 steps of 1e-4 s end at 100 s, not 99.99999999x s.
     const double increment = dt - time_compensation_;
@@ -622,6 +663,9 @@ class Coupler {
   std::string scene_dir_;
   std::string run_dir_, frames_dir_, checkpoints_dir_;
   std::string token_;
+  ProbeRecorder probes_;
+  Samples fluid_start_samples_, solid_start_samples_;  // the probes at t = 0, from Init
+  bool restored_ = false;
   PrivateFolder private_;
   std::optional<PartnerLink> fluid_, solid_;
   RunFolder* folder_ = nullptr;

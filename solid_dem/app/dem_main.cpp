@@ -7,8 +7,10 @@
 
 #include "cosim/common/hdf5_io.hpp"
 #include "cosim/common/scene_sections.hpp"
+#include "cosim/dem/probes.hpp"
 #include "cosim/dem/scene_schema.hpp"
 #include "cosim/dem/scene_setup.hpp"
+#include "cosim/protocol/probes.hpp"
 #include "cosim/protocol/session_partner.hpp"
 #include "cosim/protocol/validate.hpp"
 
@@ -25,6 +27,12 @@ class SessionD : public protocol::PartnerSession {
 
   v1::InitReply init(const v1::InitRequest& request) override {
     const std::string& output_dir = request.output_dir();
+    probes_ = protocol::PartnerProbes(request.probes(), D);
+    for (const auto& probe : probes_.all()) {
+      if (!probes::measured_by_solid(probe))
+        throw PartnerFailure(v1::Error::CODE_BAD_SCENE,
+                             "dem does not measure " + probes::kind_name(probe.kind) + " probes");
+    }
     frames_.emplace(output_dir, "solid", D);
     write_frame(0);
     v1::InitReply reply;
@@ -32,6 +40,7 @@ class SessionD : public protocol::PartnerSession {
     reply.set_particle_count(solver_.particles().size());
     *reply.mutable_solids() = state();
     for (const auto& term : solver_.active_terms()) reply.add_active_terms(term);
+    probes_.sample_all(measure(), reply.mutable_probes());
     return reply;
   }
 
@@ -70,6 +79,7 @@ class SessionD : public protocol::PartnerSession {
     reply.set_time(request.time() + request.dt());
     reply.set_max_stable_dt(solver_.stable_dt());
     *reply.mutable_solids() = state();
+    probes_.sample(request.sample_probes(), measure(), reply.mutable_probes());
     const PhaseSeconds& after = solver_.phase_seconds();
     const ContactSummary contacts = solver_.contact_summary();
     const EnergySummary energy = solver_.energy();
@@ -119,6 +129,10 @@ class SessionD : public protocol::PartnerSession {
   }
 
  private:
+  protocol::PartnerProbes::Measure measure() const {
+    return [this](const probes::Probe& probe) { return measure_probe(solver_, probe); };
+  }
+
   v1::SolidState state() const {
     const auto& p = solver_.particles();
     v1::SolidState s;
@@ -177,6 +191,7 @@ class SessionD : public protocol::PartnerSession {
   }
 
   DemSolver<D> solver_;
+  protocol::PartnerProbes probes_;
   std::optional<io::FrameWriter> frames_;
 };
 
@@ -204,7 +219,8 @@ int main() {
   identity.role = cosim::v1::ROLE_SOLID;
   identity.code_name = "dem";
   identity.code_version = "0.1.0";
-  identity.capabilities = {"subcycling", "moving-walls", "checkpoint"};
+  identity.capabilities = {"subcycling", "moving-walls", "checkpoint",
+                           cosim::protocol::kProbesCapability};
   cosim::protocol::SessionPartner partner(cosim::dem::make_session);
   return cosim::protocol::serve_partner(identity, partner);
 }

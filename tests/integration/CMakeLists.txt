@@ -46,6 +46,8 @@ set(CASES
   fault_resolution_beyond_memory
   restart_from_an_older_checkpoint
   restart_coupled_bitwise
+  restart_probes_bitwise
+  fault_probe_not_measured
   integration_coupled_schemes_agree
   scene_refuses_to_mix_runs
   scene_overwrite_deletes_only_what_cosim_wrote

@@ -783,6 +783,55 @@ def restart_coupled_bitwise(bindir):
     _restart_bitwise(bindir, "coupled_dam_break_small.yaml", 137)
 
 
+def restart_probes_bitwise(bindir):
+    """probes.csv of a run stopped and resumed is the uninterrupted run's, byte for byte; each
+    probe is sampled on its own schedule (every step, every 0.5, 1 and 2 ms), its unit in the
+    header; and while the gate holds the water, the probes read the still column."""
+    straight, split = _straight_and_split(bindir, "coupled_probes.yaml", 137)
+    with open(os.path.join(straight.run_dir, "probes.csv"), "rb") as f:
+        whole = f.read()
+    with open(os.path.join(split.run_dir, "probes.csv"), "rb") as f:
+        check(f.read() == whole, "probes.csv of the resumed run differs from the uninterrupted one")
+    rows = list(csv.reader(whole.decode().splitlines()))
+    header, body = rows[0], rows[1:]
+    check(header == ["step", "time [s]", "gauge [m]", "sensor [Pa]", "flow.x [m/s]", "flow.y [m/s]",
+                     "load.fluid.x [N/m]", "load.fluid.y [N/m]", "load.beads.x [N/m]",
+                     "load.beads.y [N/m]", "water_front [m]", "bead_front [m]", "bed [m]"],
+          "probes.csv header: %s" % header)
+    check([int(r[0]) for r in body] == list(range(301)),
+          "probes.csv has a row per step from 0 to 300, it has steps %s" % [r[0] for r in body][:5])
+    for column, every in (("gauge [m]", 10), ("flow.x [m/s]", 5), ("water_front [m]", 20),
+                          ("bead_front [m]", 20), ("sensor [Pa]", 1)):
+        k = header.index(column)
+        sampled = [int(r[0]) for r in body if r[k] != ""]
+        check(sampled == list(range(0, 301, every)),
+              "%s sampled at steps %s..., expected every %d" % (column, sampled[:6], every))
+    value = lambda step, column: float(body[step][header.index(column)])
+    rho_g = 1000 * G
+    # Before the gate opens (step 100): the water 0.045 m deep against the gate at x = 0.03 m
+    # (the gauge within half a spacing, 1.5 mm; the gate's load the hydrostatic rho g H^2 / 2
+    # within 10 %, the settling beads' excess pore pressure included); the fronts at the gate.
+    check(abs(value(90, "gauge [m]") - 0.045) < 0.0015, "gauge %s" % value(90, "gauge [m]"))
+    load = value(90, "load.fluid.x [N/m]")
+    check(abs(load / (0.5 * rho_g * 0.045 ** 2) - 1) < 0.1, "gate load %.3f N/m" % load)
+    check(abs(value(80, "water_front [m]") - 0.03) < 0.0015, "water front before the release")
+    check(value(80, "bead_front [m]") <= 0.03 + 1e-9, "bead front beyond the gate")
+    check(math.isnan(value(0, "load.fluid.x [N/m]")), "a force at t = 0, before any step")
+    # After it: the water runs out ahead of the beads.
+    check(value(300, "water_front [m]") > value(300, "bead_front [m]") > 0.03,
+          "fronts at the end: water %s, beads %s" % (value(300, "water_front [m]"),
+                                                    value(300, "bead_front [m]")))
+    straight.cleanup()
+    split.cleanup()
+
+
+def fault_probe_not_measured(bindir):
+    """A probe that the partner cannot measure stops the run at the start, naming both."""
+    run = _fault(bindir, "fault_probe_not_measured.yaml", 1, "the scene's probe 'sensor' needs the "
+                 "fluid partner", "fluid partner 'mock_fluid'", "the 'probes' capability")
+    run.cleanup()
+
+
 def integration_coupled_schemes_agree(bindir):
     """The parallel scheme (solid one step behind on the forces) and fixed DEM subcycles run the
     real partners to the same physics as the serial scheme: the beads' centroid within a tenth

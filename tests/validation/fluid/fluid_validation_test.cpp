@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../config_scene.hpp"
+#include "cosim/isph/probes.hpp"
 #include "cosim/isph/scene_schema.hpp"
 #include "cosim/isph/scene_setup.hpp"
 
@@ -80,13 +81,16 @@ TEST(DamBreak, FrontMatchesMartinMoyceAndVolumeIsKept) {
   double mass0 = 0.0;
   for (std::size_t i = 0; i < n; ++i) mass0 += fluid.particles().mass[i];
   double worst_density = 0.0;
+  cosim::probes::Probe front_probe;  // the front probe {kind: front, of: fluid, direction: [1, 0]}
+  front_probe.kind = cosim::probes::Kind::Front;
+  front_probe.target = "fluid";
+  front_probe.direction = {1.0, 0.0};
   std::vector<std::pair<double, double>> front;  // (T, Z)
   while (fluid.time() * std::sqrt(2 * g / a) < 3.05) {
     fluid.step(std::min(1e-3, fluid.stable_dt()));
     worst_density = std::max(worst_density, std::abs(fluid.last_stats().density_error_mean));
-    double x_max = 0.0;
-    for (std::size_t i = 0; i < n; ++i) x_max = std::max(x_max, fluid.particles().position[i](0));
-    front.emplace_back(fluid.time() * std::sqrt(2 * g / a), (x_max + 0.5 * 0.005) / a);
+    front.emplace_back(fluid.time() * std::sqrt(2 * g / a),
+                       measure_probe(fluid, front_probe)[0] / a);
   }
   double mass = 0.0;
   for (std::size_t i = 0; i < n; ++i) mass += fluid.particles().mass[i];
@@ -239,9 +243,18 @@ Eigen::Vector2d momentum_of(const IsphSolver<2>& solver) {
   return total;
 }
 
+// The force probe a scene names as {kind: force, on: target}: what a user's probes.csv reads.
+Eigen::Vector2d force_probe(const IsphSolver<2>& fluid, const std::string& target) {
+  cosim::probes::Probe probe;
+  probe.kind = cosim::probes::Kind::Force;
+  probe.target = target;
+  const auto f = measure_probe(fluid, probe);
+  return {f[0], f[1]};
+}
+
 // Steps to t_end (steps of at most dt_max) and returns the largest imbalance of the fluid's
 // momentum, |d(sum m v) - dt (M g - F_walls)| / (dt M |g|), F_walls the fluid's force on all
-// walls as the solver reports it; `after_step` sees the solver after each step.
+// walls as its force probe reads it; `after_step` sees the solver after each step.
 template <typename AfterStep>
 double worst_momentum_imbalance(IsphSolver<2>& fluid, double t_end, double dt_max,
                                 AfterStep&& after_step) {
@@ -253,8 +266,7 @@ double worst_momentum_imbalance(IsphSolver<2>& fluid, double t_end, double dt_ma
     const Eigen::Vector2d before = momentum_of(fluid);
     const double dt = std::min(dt_max, fluid.stable_dt());
     fluid.step(dt);
-    const auto& st = fluid.last_stats();
-    const Eigen::Vector2d walls(st.wall_force[0], st.wall_force[1]);
+    const Eigen::Vector2d walls = force_probe(fluid, "walls");
     const Eigen::Vector2d imbalance = momentum_of(fluid) - before - dt * (weight - walls);
     worst = std::max(worst, imbalance.norm() / (dt * weight.norm()));
     after_step(fluid);
@@ -262,21 +274,20 @@ double worst_momentum_imbalance(IsphSolver<2>& fluid, double t_end, double dt_ma
   return worst;
 }
 
-// What the gate-force tests read at each step of `isph_gate_force.yaml`: the gate's force while
-// it holds the column (0.2-0.5 s), the walls' force after the release, the volume.
+// What the gate-force tests read at each step of `isph_gate_force.yaml`, by the force probes:
+// the gate's force while it holds the column (0.2-0.5 s), the walls' force after the release,
+// the volume.
 struct GateForceSample {
   double force_sum = 0.0, largest_after_release = 0.0, worst_density = 0.0;
   int samples = 0;
   void observe(const IsphSolver<2>& fluid) {
-    const auto& st = fluid.last_stats();
-    worst_density = std::max(worst_density, std::abs(st.density_error_mean));
+    worst_density = std::max(worst_density, std::abs(fluid.last_stats().density_error_mean));
     if (fluid.time() > 0.2 && fluid.time() <= 0.5) {
-      force_sum += st.moving_wall_force[0];
+      force_sum += force_probe(fluid, "gate")(0);
       ++samples;
     }
     if (fluid.time() > 0.5)
-      largest_after_release =
-          std::max(largest_after_release, std::hypot(st.wall_force[0], st.wall_force[1]));
+      largest_after_release = std::max(largest_after_release, force_probe(fluid, "walls").norm());
   }
   double mean_force() const { return force_sum / samples; }
 };

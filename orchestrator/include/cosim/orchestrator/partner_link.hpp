@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cosim/orchestrator/partner_process.hpp"
 #include "cosim/protocol/transport.hpp"
@@ -75,6 +76,8 @@ class PartnerLink {
   std::string describe() const;
   const std::string& code_name() const { return code_name_; }
   const std::string& code_version() const { return code_version_; }
+  // Whether its Hello announced the capability.
+  bool offers(const std::string& capability) const;
   v1::Role role() const { return role_; }
 
  private:
@@ -88,6 +91,7 @@ class PartnerLink {
   std::string executable_;
   std::string code_name_;
   std::string code_version_;
+  std::vector<std::string> capabilities_;
   protocol::Channel channel_;
   PartnerProcess process_;
   std::chrono::milliseconds timeout_;

@@ -1,0 +1,276 @@
+#include "cosim/common/probes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <set>
+
+#include "cosim/common/scene.hpp"
+
+namespace cosim::probes {
+
+namespace {
+
+const std::vector<std::string> kKindNames = {"water_level", "pressure", "velocity",
+                                             "force",       "front",    "bed_height"};
+
+Kind kind_from_name(const std::string& name) {
+  const auto it = std::find(kKindNames.begin(), kKindNames.end(), name);
+  return static_cast<Kind>(it - kKindNames.begin());
+}
+
+bool is_line(Kind kind) {
+  return kind == Kind::WaterLevel || kind == Kind::BedHeight;
+}
+
+std::vector<double> normalized(std::vector<double> v) {
+  double norm = 0.0;
+  for (double c : v) norm += c * c;
+  norm = std::sqrt(norm);
+  for (double& c : v) c /= norm;
+  return v;
+}
+
+// Which keys a probe of each kind takes beside name, kind and interval.
+struct KindKeys {
+  bool position = false, direction = false, on = false, of = false;
+};
+
+KindKeys keys_of(Kind kind) {
+  switch (kind) {
+    case Kind::WaterLevel:
+    case Kind::Pressure:
+    case Kind::Velocity:
+    case Kind::BedHeight:
+      return {true, false, false, false};
+    case Kind::Force:
+      return {false, false, true, false};
+    case Kind::Front:
+      return {false, true, false, true};
+  }
+  return {};
+}
+
+void check_probe(const YAML::Node& node, const std::string& path, scene::ErrorSink& errors) {
+  const std::string kind_text = node["kind"].as<std::string>();
+  const Kind kind = kind_from_name(kind_text);
+  const KindKeys wanted = keys_of(kind);
+  auto demand = [&](const char* key, bool needed, const std::string& why) {
+    if (needed && !node[key]) {
+      errors.add(node.Mark(), path + "." + key, "is required for a " + kind_text + " probe" + why);
+    } else if (!needed && node[key]) {
+      errors.add(node[key].Mark(), path + "." + key,
+                 "does not apply to a " + kind_text + " probe; leave it out");
+    }
+  };
+  demand("position", wanted.position,
+         is_line(kind) ? " (the foot of its vertical line)" : " (the point it measures at)");
+  demand("direction", wanted.direction, " (the direction the front advances in)");
+  demand("on", wanted.on, " (gate or walls)");
+  demand("of", wanted.of, " (fluid or beads)");
+  if (node["direction"]) {
+    double norm2 = 0.0;
+    for (double c : scene::as_vector(node["direction"])) norm2 += c * c;
+    if (norm2 == 0.0) errors.add(node["direction"].Mark(), path + ".direction", "is zero");
+  }
+  const std::string name = node["name"].as<std::string>();
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  if (!plain) {
+    errors.add(node["name"].Mark(), path + ".name",
+               "'" + name + "' is not a column name: use letters, digits, '_' and '-'");
+  }
+}
+
+}  // namespace
+
+std::string kind_name(Kind kind) {
+  return kKindNames[static_cast<std::size_t>(kind)];
+}
+
+std::size_t value_count(Kind kind, int dimension) {
+  return kind == Kind::Velocity || kind == Kind::Force ? static_cast<std::size_t>(dimension) : 1;
+}
+
+bool measured_by_fluid(const Probe& probe) {
+  switch (probe.kind) {
+    case Kind::WaterLevel:
+    case Kind::Pressure:
+    case Kind::Velocity:
+    case Kind::Force:
+      return true;
+    case Kind::Front:
+      return probe.target == "fluid";
+    case Kind::BedHeight:
+      return false;
+  }
+  return false;
+}
+
+bool measured_by_solid(const Probe& probe) {
+  return probe.kind == Kind::Force;
+}
+
+bool measured_from_solid_state(const Probe& probe) {
+  return probe.kind == Kind::BedHeight || (probe.kind == Kind::Front && probe.target == "beads");
+}
+
+scene::Key probes_section() {
+  using scene::Key;
+  return Key::section_list(
+             "probes",
+             {
+                 Key::string("name").required().meaning(
+                     "the probe's column in probes.csv (letters, digits, '_', '-'); unique"),
+                 Key::choice("kind", kKindNames)
+                     .required()
+                     .meaning(
+                         "water_level: the free surface's height above `position` on the "
+                         "vertical line up from it (fluid); pressure, velocity: at `position` "
+                         "(fluid); force: the fluid's and the beads' force `on` the gate or all "
+                         "walls; front: the furthest extent of the fluid or the beads (`of`) "
+                         "along `direction`; bed_height: the top of the beads above "
+                         "`position`. docs/probes.md says how each is measured"),
+                 Key::vector("position")
+                     .unit("m")
+                     .meaning("the point (pressure, velocity) or the foot of the vertical line "
+                              "(water_level, bed_height)"),
+                 Key::vector("direction").meaning("front: the direction it advances in"),
+                 Key::choice("on", {"gate", "walls"})
+                     .meaning("force: the gate, or every wall together (the gate included)"),
+                 Key::choice("of", {"fluid", "beads"}).meaning("front: whose front"),
+                 Key::number("interval")
+                     .unit("s")
+                     .at_least(0)
+                     .fallback("0")
+                     .meaning("simulated time between samples; 0: every coupling step"),
+             })
+      .fallback("[]")
+      .meaning(
+          "Measurements written to probes.csv in the run folder, each on its own schedule: "
+          "gauges, sensors and fronts as experiments report them.")
+      .checked(check_probe);
+}
+
+void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors) {
+  const YAML::Node list = root["probes"];
+  if (!list || !list.IsSequence()) return;
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node node = list[k];
+    if (!node.IsMap() || !node["name"] || !node["kind"]) continue;
+    if (std::count(kKindNames.begin(), kKindNames.end(), node["kind"].as<std::string>()) == 0)
+      continue;
+    const std::string path = "probes[" + std::to_string(k) + "]";
+    const std::string name = node["name"].as<std::string>();
+    if (!names.insert(name).second) {
+      errors.add(node["name"].Mark(), path + ".name", "'" + name + "' names two probes");
+    }
+    Probe probe;
+    probe.kind = kind_from_name(node["kind"].as<std::string>());
+    if (node["of"]) probe.target = node["of"].as<std::string>();
+    if (node["on"]) probe.target = node["on"].as<std::string>();
+    const std::string kind = node["kind"].as<std::string>();
+    if (measured_by_fluid(probe) && !measured_by_solid(probe) && !root["fluid"]) {
+      errors.add(node.Mark(), path,
+                 "a " + kind +
+                     " probe measures the fluid, and the scene has "
+                     "no 'fluid' section");
+    }
+    if (measured_from_solid_state(probe) && !root["solid"]) {
+      errors.add(node.Mark(), path,
+                 "a " + kind + " probe measures the beads, and the scene has no 'solid' section");
+    }
+    if (probe.kind == Kind::Force && probe.target == "gate" &&
+        !(root["geometry"] && root["geometry"]["gate"])) {
+      errors.add(node["on"].Mark(), path + ".on", "the scene has no geometry.gate");
+    }
+    if (is_line(probe.kind)) {
+      double g2 = 0.0;
+      for (double c : scene::as_vector(root["gravity"])) g2 += c * c;
+      if (g2 == 0.0) {
+        errors.add(node.Mark(), path,
+                   "a " + kind + " probe measures along the vertical, and gravity is zero");
+      }
+    }
+  }
+}
+
+std::vector<Probe> probes_of(const YAML::Node& root) {
+  std::vector<Probe> probes;
+  const YAML::Node list = root["probes"];
+  if (!list) return probes;
+  std::vector<double> up = scene::as_vector(root["gravity"]);
+  for (double& c : up) c = -c;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node node = list[k];
+    Probe probe;
+    probe.id = static_cast<std::uint32_t>(k);
+    probe.name = node["name"].as<std::string>();
+    probe.kind = kind_from_name(node["kind"].as<std::string>());
+    if (node["position"]) probe.position = scene::as_vector(node["position"]);
+    if (node["direction"]) probe.direction = normalized(scene::as_vector(node["direction"]));
+    if (is_line(probe.kind)) probe.direction = normalized(up);
+    if (node["on"]) probe.target = node["on"].as<std::string>();
+    if (node["of"]) probe.target = node["of"].as<std::string>();
+    probe.interval = node["interval"].as<double>();
+    probes.push_back(std::move(probe));
+  }
+  return probes;
+}
+
+double bead_front(const Beads& beads, const std::vector<double>& direction) {
+  const std::size_t n = beads.diameter.size();
+  const int d = beads.dimension;
+  auto along = [&](std::size_t k) {
+    double s = 0.0;
+    for (int a = 0; a < d; ++a)
+      s += beads.coordinate[a][k] * direction[static_cast<std::size_t>(a)];
+    return s;
+  };
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<double> reach(n);
+  for (std::size_t k = 0; k < n; ++k) reach[k] = along(k);
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    return reach[i] > reach[j] || (reach[i] == reach[j] && i < j);
+  });
+  for (std::size_t i : order) {
+    const double limit = 1.5 * beads.diameter[i];
+    int close = 0;
+    for (std::size_t j = 0; j < n && close < 2; ++j) {
+      if (j == i) continue;
+      double r2 = 0.0;
+      for (int a = 0; a < d; ++a) {
+        const double dx = beads.coordinate[a][j] - beads.coordinate[a][i];
+        r2 += dx * dx;
+      }
+      if (r2 < limit * limit) ++close;
+    }
+    if (close >= 2) return reach[i] + 0.5 * beads.diameter[i];
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double bed_height(const Beads& beads, const std::vector<double>& foot,
+                  const std::vector<double>& up) {
+  double top = 0.0;
+  const int d = beads.dimension;
+  for (std::size_t k = 0; k < beads.diameter.size(); ++k) {
+    double height = 0.0, r2 = 0.0;  // along the line, and the square of the centre's distance
+    for (int a = 0; a < d; ++a) {
+      const double dx = beads.coordinate[a][k] - foot[static_cast<std::size_t>(a)];
+      height += dx * up[static_cast<std::size_t>(a)];
+      r2 += dx * dx;
+    }
+    const double radius = 0.5 * beads.diameter[k];
+    const double off_line2 = r2 - height * height;
+    if (off_line2 >= radius * radius) continue;
+    top = std::max(top, height + std::sqrt(radius * radius - off_line2));
+  }
+  return top;
+}
+
+}  // namespace cosim::probes
