@@ -177,19 +177,12 @@ void porous_dam_break(const cosim::validation::SceneEdits& edits, double toleran
     measured.push_back(row);
   }
   ASSERT_GT(measured.size(), 50u) << "the measured profiles did not load";
-  const double dx = fluid.settings().spacing;
-  auto surface = [&](double x) {  // highest particle within 0.75 dx of x that is not alone
-    const auto& p = fluid.particles();
-    double top = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (std::abs(p.position[i](0) - x) > 0.75 * dx || p.position[i](1) + 0.5 * dx <= top)
-        continue;
-      int close = 0;
-      for (std::size_t j = 0; j < n && close < 2; ++j)
-        close += (p.position[j] - p.position[i]).norm() < 1.5 * dx;
-      if (close >= 2) top = p.position[i](1) + 0.5 * dx;
-    }
-    return top;
+  auto surface = [&](double x) {  // a water-level probe on the floor at x
+    cosim::probes::Probe gauge;
+    gauge.kind = cosim::probes::Kind::WaterLevel;
+    gauge.position = {x, 0.0};
+    gauge.direction = {0.0, 1.0};
+    return measure_probe(fluid, gauge)[0];
   };
   double worst_density = 0.0;
   const double dt = scene.root()["time"]["dt"].as<double>();
