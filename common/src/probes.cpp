@@ -67,7 +67,14 @@ void check_probe(const YAML::Node& node, const std::string& path, scene::ErrorSi
   demand("position", wanted.position,
          is_line(kind) ? " (the foot of its vertical line)" : " (the point it measures at)");
   demand("direction", wanted.direction, " (the direction the front advances in)");
-  demand("on", wanted.on, " (gate or walls)");
+  demand("on", wanted.on, " (gate, walls, tank.x_min ... or boxes.N)");
+  if (node["on"]) {
+    try {
+      force_target(node["on"].as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      errors.add(node["on"].Mark(), path + ".on", e.what());
+    }
+  }
   demand("of", wanted.of, " (fluid or beads)");
   if (node["direction"]) {
     double norm2 = 0.0;
@@ -85,6 +92,30 @@ void check_probe(const YAML::Node& node, const std::string& path, scene::ErrorSi
 }
 
 }  // namespace
+
+ForceTarget force_target(const std::string& on) {
+  ForceTarget target;
+  if (on == "gate") {
+    target.kind = ForceTarget::Kind::Gate;
+  } else if (on == "walls") {
+    target.kind = ForceTarget::Kind::Walls;
+  } else if (on.size() == 10 && on.rfind("tank.", 0) == 0 && std::string("xyz").find(on[5]) < 3 &&
+             (on.substr(6) == "_min" || on.substr(6) == "_max")) {
+    target.kind = ForceTarget::Kind::TankFace;
+    target.axis = static_cast<int>(std::string("xyz").find(on[5]));
+    target.max = on.substr(6) == "_max";
+  } else if (on.rfind("boxes.", 0) == 0 && on.size() > 6 && on.size() < 12 &&
+             std::all_of(on.begin() + 6, on.end(),
+                         [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+    target.kind = ForceTarget::Kind::Box;
+    target.box = std::stoi(on.substr(6));
+  } else {
+    throw std::invalid_argument("'" + on +
+                                "' is no wall: give gate, walls, tank.x_min ... tank.z_max or "
+                                "boxes.N (N: the box's place in geometry.boxes, from 0)");
+  }
+  return target;
+}
 
 std::string kind_name(Kind kind) {
   return kKindNames[static_cast<std::size_t>(kind)];
@@ -138,8 +169,10 @@ scene::Key probes_section() {
                      .meaning("the point (pressure, velocity) or the foot of the vertical line "
                               "(water_level, bed_height)"),
                  Key::vector("direction").meaning("front: the direction it advances in"),
-                 Key::choice("on", {"gate", "walls"})
-                     .meaning("force: the gate, or every wall together (the gate included)"),
+                 Key::string("on").meaning(
+                     "force: the wall: gate, walls (every wall together, the gate included), a "
+                     "face of the tank (tank.x_min, tank.x_max, tank.y_min ... tank.z_max) or "
+                     "one of the scene's boxes (boxes.0 for geometry.boxes[0], boxes.1, ...)"),
                  Key::choice("of", {"fluid", "beads"}).meaning("front: whose front"),
                  Key::number("interval")
                      .unit("s")
@@ -153,6 +186,42 @@ scene::Key probes_section() {
           "gauges, sensors and fronts as experiments report them.")
       .checked(check_probe);
 }
+
+namespace {
+
+// The wall a force probe names must be in the scene.
+void check_force_target(const YAML::Node& on, const std::string& path, const YAML::Node& root,
+                        scene::ErrorSink& errors) {
+  const ForceTarget target = force_target(on.as<std::string>());
+  const YAML::Node geometry = root["geometry"];
+  const int dimension = root["dimension"].as<int>();
+  switch (target.kind) {
+    case ForceTarget::Kind::Gate:
+      if (!(geometry && geometry["gate"]))
+        errors.add(on.Mark(), path, "the scene has no geometry.gate");
+      break;
+    case ForceTarget::Kind::TankFace:
+      if (!(geometry && geometry["tank"])) {
+        errors.add(on.Mark(), path, "the scene has no geometry.tank");
+      } else if (target.axis >= dimension) {
+        errors.add(on.Mark(), path, "a " + std::to_string(dimension) + "D tank has no z faces");
+      }
+      break;
+    case ForceTarget::Kind::Box: {
+      const std::size_t boxes = geometry && geometry["boxes"] ? geometry["boxes"].size() : 0;
+      if (static_cast<std::size_t>(target.box) >= boxes) {
+        errors.add(
+            on.Mark(), path,
+            "the scene has " + std::to_string(boxes) + " geometry.boxes; the first is boxes.0");
+      }
+      break;
+    }
+    case ForceTarget::Kind::Walls:
+      break;
+  }
+}
+
+}  // namespace
 
 void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors) {
   const YAML::Node list = root["probes"];
@@ -183,10 +252,7 @@ void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors
       errors.add(node.Mark(), path,
                  "a " + kind + " probe measures the beads, and the scene has no 'solid' section");
     }
-    if (probe.kind == Kind::Force && probe.target == "gate" &&
-        !(root["geometry"] && root["geometry"]["gate"])) {
-      errors.add(node["on"].Mark(), path + ".on", "the scene has no geometry.gate");
-    }
+    if (probe.kind == Kind::Force) check_force_target(node["on"], path + ".on", root, errors);
     if (is_line(probe.kind)) {
       double g2 = 0.0;
       for (double c : scene::as_vector(root["gravity"])) g2 += c * c;

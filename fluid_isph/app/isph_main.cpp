@@ -87,6 +87,7 @@ class SessionD : public protocol::PartnerSession {
         throw PartnerFailure(v1::Error::CODE_BAD_SCENE,
                              "isph does not measure " + probes::kind_name(probe.kind) + " probes");
     }
+    track_probed_walls(solver_, probes_.all());
     output_dir_ = output_dir;
     frames_.emplace(output_dir, "fluid", D);
     write_frame(0);

@@ -512,6 +512,7 @@ void IsphSolver<D>::predict(double dt) {
   for (std::size_t j = nf; j < p_.size(); ++j) predicted_[j] = wall_velocity(p_.moving_wall[j]);
   from_walls_.assign(nf, Vec<D>::Zero());
   from_moving_walls_.assign(nf, Vec<D>::Zero());
+  if (tracker_.active()) tracker_.start_step(nf);
   if (s_.smagorinsky) {
     terms_.time("turbulence", [&] {
       // Sub-particle-scale eddy viscosity nu_t = (C_s dx)^2 sqrt(2 S:S).
@@ -563,7 +564,9 @@ void IsphSolver<D>::predict(double dt) {
           lap += term;
           if (wall) {
             lap_walls += term;
-            if (p_.moving_wall[j] >= 0) lap_moving_walls += term;
+            if (on_moving_wall(j)) lap_moving_walls += term;
+            if (const int slot = tracker_.slot_of_particle(j); slot >= 0)
+              tracker_.given(i, slot) += p_.mass[i] / cr * term;
           }
         }
         viscous_rate_[i] = (eps / cr) * lap;
@@ -930,7 +933,7 @@ void IsphSolver<D>::correct(double dt) {
     };
     const auto add_wall_share = [&](std::size_t j, const Vec<D>& term) {
       walls += term;
-      if (p_.moving_wall[j] >= 0) moving_walls += term;
+      if (on_moving_wall(j)) moving_walls += term;
     };
     const double cr = coefficient_cr(i);
     // What multiplies Eq. 14's sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad W_ij (rho: the
@@ -969,7 +972,10 @@ void IsphSolver<D>::correct(double dt) {
         const std::size_t j = nbrs_.neighbour(k);
         const Vec<D> term = symmetric_term(j, k);
         grad += term;
-        if (!p_.is_fluid(j)) add_wall_share(j, term);
+        if (p_.is_fluid(j)) continue;
+        add_wall_share(j, term);
+        if (const int slot = tracker_.slot_of_particle(j); slot >= 0)
+          tracker_.given(i, slot) -= p_.mass[i] / eps * symmetric_factor * term;
       }
       factor = symmetric_factor;  // Eq. 14 in Eq. 6
     }
@@ -1023,14 +1029,26 @@ void IsphSolver<D>::keep_out_of_walls(double dt) {
     Vec<D>& x = p_.position[i];
     Vec<D>& v = p_.velocity[i];
     const Vec<D> v_before = v;
-    bool moving_wall = false;
+    // Each wall's push is the change of velocity it made, credited to that wall (the moving
+    // ones' to the force on the moving walls, a tracked one's to its own).
+    Vec<D> moving_push = Vec<D>::Zero();
+    auto pushed = [&](const WallTarget& wall, const Vec<D>& v_was, bool moving) {
+      if (v == v_was) return;
+      const Vec<D> push = p_.mass[i] / p_.porosity[i] * (v - v_was) / dt;
+      if (moving) moving_push += push;
+      if (!tracker_.active()) return;
+      if (const int slot = tracker_.slot_of(wall); slot >= 0) tracker_.given(i, slot) += push;
+    };
     for (int a = 0; a < D; ++a) {
+      const Vec<D> v_was = v;
       if (x(a) < s_.tank_lo(a) + gap) {
         x(a) = s_.tank_lo(a) + gap;
         v(a) = std::max(v(a), 0.0);
+        pushed({WallTarget::Kind::TankFace, 2 * a}, v_was, false);
       } else if (x(a) > s_.tank_hi(a) - gap) {
         x(a) = s_.tank_hi(a) - gap;
         v(a) = std::min(v(a), 0.0);
+        pushed({WallTarget::Kind::TankFace, 2 * a + 1}, v_was, false);
       }
     }
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -1039,6 +1057,7 @@ void IsphSolver<D>::keep_out_of_walls(double dt) {
       const Vec<D> lo = wall.lo + shift - Vec<D>::Constant(gap),
                    hi = wall.hi + shift + Vec<D>::Constant(gap);
       if (!((x.array() > lo.array()).all() && (x.array() < hi.array()).all())) continue;
+      const Vec<D> v_was = v;
       // Out through the face the particle crossed during the step (the box's own motion
       // included), else the nearest. Sent to the nearest face regardless, the particles that
       // enter a rising gate's side near its lower edge land on its bottom face, on the x of the
@@ -1072,13 +1091,26 @@ void IsphSolver<D>::keep_out_of_walls(double dt) {
       const double wall_v = wall_velocity(static_cast<int>(w))(axis);
       x(axis) = to_high ? hi(axis) : lo(axis);
       v(axis) = to_high ? std::max(v(axis), wall_v) : std::min(v(axis), wall_v);
-      moving_wall = moving_wall || wall.moving();
+      pushed({WallTarget::Kind::Box, static_cast<int>(w)}, v_was, wall.moving());
     }
     if (v == v_before) continue;
-    const Vec<D> push = p_.mass[i] / p_.porosity[i] * (v - v_before) / dt;
-    from_walls_[i] += push;
-    if (moving_wall) from_moving_walls_[i] += push;
+    from_walls_[i] += p_.mass[i] / p_.porosity[i] * (v - v_before) / dt;
+    from_moving_walls_[i] += moving_push;
   }
+}
+
+template <int D>
+void IsphSolver<D>::track_forces_on(std::vector<WallTarget> walls) {
+  for (const auto& wall : walls) {
+    const bool known = wall.kind == WallTarget::Kind::Box
+                           ? wall.index >= 0 && wall.index < static_cast<int>(walls_.size())
+                           : wall.index >= 0 && wall.index < 2 * D;
+    if (!known)
+      throw IsphError("no wall " +
+                      std::string(wall.kind == WallTarget::Kind::Box ? "box " : "tank face ") +
+                      std::to_string(wall.index) + " to report the force on");
+  }
+  tracker_ = WallForceTracker<D>(std::move(walls), p_, s_.tank_lo, s_.tank_hi);
 }
 
 template <int D>
@@ -1088,6 +1120,7 @@ void IsphSolver<D>::sum_wall_forces() {
     all -= from_walls_[i];
     moving -= from_moving_walls_[i];
   }
+  std::vector<Vec<D>> on_tracked(tracker_.count(), Vec<D>::Zero());
   if (s_.corrected_gradient) {
     // The pressure's share: its integral over the wetted faces (wall_faces.hpp). The corrected
     // gradient has no pairs whose wall share would be the force; the pair terms of Eq. 14
@@ -1102,8 +1135,11 @@ void IsphSolver<D>::sum_wall_forces() {
       const Vec<D> force = p_face * area * face.normal;
       all += force;
       if (face.wall >= 0 && walls_[static_cast<std::size_t>(face.wall)].moving()) moving += force;
+      if (const int slot = tracker_.slot_of_particle(face.particle); slot >= 0)
+        on_tracked[static_cast<std::size_t>(slot)] += force;
     }
   }
+  if (tracker_.active()) tracker_.finish(on_tracked);
   stats_.wall_force = {};
   stats_.moving_wall_force = {};
   for (int a = 0; a < D; ++a) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace cosim::isph {
 
@@ -137,7 +138,50 @@ double fluid_front(const IsphSolver<D>& solver, const Vec<D>& direction) {
   }
 }
 
+// The solver's name for a wall a force probe names one by one; none for the gate and all walls.
+std::optional<WallTarget> wall_of(const probes::Probe& probe, bool gate) {
+  const probes::ForceTarget target = probes::force_target(probe.target);
+  switch (target.kind) {
+    case probes::ForceTarget::Kind::TankFace:
+      return WallTarget{WallTarget::Kind::TankFace, 2 * target.axis + (target.max ? 1 : 0)};
+    case probes::ForceTarget::Kind::Box:
+      return WallTarget{WallTarget::Kind::Box, target.box + (gate ? 1 : 0)};
+    default:
+      return std::nullopt;
+  }
+}
+
+// The force on the wall the probe names, over the last step.
+template <int D>
+Vec<D> force_on(const IsphSolver<D>& solver, const probes::Probe& probe) {
+  const auto wall = wall_of(probe, solver.settings().gate);
+  if (!wall) {
+    const IsphStepStats& stats = solver.last_stats();
+    const bool gate = probes::force_target(probe.target).kind == probes::ForceTarget::Kind::Gate;
+    const auto& f = gate ? stats.moving_wall_force : stats.wall_force;
+    Vec<D> out;
+    for (int a = 0; a < D; ++a) out(a) = f[static_cast<std::size_t>(a)];
+    return out;
+  }
+  const auto& tracked = solver.tracked_walls();
+  const auto at = std::find(tracked.begin(), tracked.end(), *wall);
+  if (at == tracked.end())
+    throw std::invalid_argument("the force on " + probe.target + " is not tracked");
+  return solver.tracked_wall_forces()[static_cast<std::size_t>(at - tracked.begin())];
+}
+
 }  // namespace
+
+template <int D>
+void track_probed_walls(IsphSolver<D>& solver, const std::vector<probes::Probe>& probes) {
+  std::vector<WallTarget> walls;
+  for (const auto& probe : probes) {
+    if (probe.kind != probes::Kind::Force) continue;
+    const auto wall = wall_of(probe, solver.settings().gate);
+    if (wall && std::find(walls.begin(), walls.end(), *wall) == walls.end()) walls.push_back(*wall);
+  }
+  if (!walls.empty()) solver.track_forces_on(std::move(walls));
+}
 
 template <int D>
 std::vector<double> measure_probe(const IsphSolver<D>& solver, const probes::Probe& probe) {
@@ -157,12 +201,10 @@ std::vector<double> measure_probe(const IsphSolver<D>& solver, const probes::Pro
       return v;
     }
     case Kind::Force: {
-      const IsphStepStats& stats = solver.last_stats();
-      const auto& f = probe.target == "gate" ? stats.moving_wall_force : stats.wall_force;
       std::vector<double> out(D, kNaN);
-      if (solver.steps() > 0)
-        for (int a = 0; a < D; ++a)
-          out[static_cast<std::size_t>(a)] = f[static_cast<std::size_t>(a)];
+      if (solver.steps() == 0) return out;
+      const Vec<D> f = force_on(solver, probe);
+      for (int a = 0; a < D; ++a) out[static_cast<std::size_t>(a)] = f(a);
       return out;
     }
     case Kind::Front:
@@ -176,5 +218,7 @@ std::vector<double> measure_probe(const IsphSolver<D>& solver, const probes::Pro
 
 template std::vector<double> measure_probe<2>(const IsphSolver<2>&, const probes::Probe&);
 template std::vector<double> measure_probe<3>(const IsphSolver<3>&, const probes::Probe&);
+template void track_probed_walls<2>(IsphSolver<2>&, const std::vector<probes::Probe>&);
+template void track_probed_walls<3>(IsphSolver<3>&, const std::vector<probes::Probe>&);
 
 }  // namespace cosim::isph

@@ -315,8 +315,10 @@ IsphSolver<D> build_solver(const scene::Scene& scene, const SolidSample<D>& soli
         {scene::as_vec<D>(node["min"]), scene::as_vec<D>(node["max"]), velocity, start_time});
   };
   const YAML::Node geometry = scene.root()["geometry"];
-  if (const YAML::Node g = geometry["gate"])
+  if (const YAML::Node g = geometry["gate"]) {
     add_box(g, "the gate", scene::as_vec<D>(g["velocity"]), g["start_time"].as<double>());
+    s.gate = true;
+  }
   for (std::size_t k = 0; k < geometry["boxes"].size(); ++k)
     add_box(geometry["boxes"][k], "geometry.boxes[" + std::to_string(k) + "]", Vec<D>::Zero(), 0.0);
 

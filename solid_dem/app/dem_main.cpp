@@ -33,6 +33,11 @@ class SessionD : public protocol::PartnerSession {
         throw PartnerFailure(v1::Error::CODE_BAD_SCENE,
                              "dem does not measure " + probes::kind_name(probe.kind) + " probes");
     }
+    try {
+      track_probed_walls(solver_, probes_.all());
+    } catch (const std::invalid_argument& e) {
+      throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
+    }
     frames_.emplace(output_dir, "solid", D);
     write_frame(0);
     v1::InitReply reply;

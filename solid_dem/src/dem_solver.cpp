@@ -430,7 +430,10 @@ void DemSolver<D>::compute_forces(double h) {
 
   const bool buoyancy = settings_.buoyancy && g_norm > 0.0;
   std::uint64_t buoyancy_calls = 0, moving_wall_calls = 0;
+  const std::size_t wall_count = walls_.planes.size() + walls_.boxes.size();
   wall_push_.assign(static_cast<std::size_t>(omp_get_max_threads()), WallPush{});
+  if (track_each_wall_)
+    for (auto& push : wall_push_) push.each.assign(wall_count, Vec<D>::Zero());
 #pragma omp parallel for schedule(static) reduction(+ : normal_calls, friction_calls, rolling_calls, \
                                                         buoyancy_calls, moving_wall_calls)
   for (std::size_t i = 0; i < n; ++i) {
@@ -478,6 +481,7 @@ void DemSolver<D>::compute_forces(double h) {
         WallPush& push = wall_push_[static_cast<std::size_t>(omp_get_thread_num())];
         push.all -= r.force;
         if (moving_box) push.moving -= r.force;
+        if (track_each_wall_) push.each[wall_index] -= r.force;
       };
       WallContact<D> c;
       // Only the planes that were near at the last list build can be within reach (none for a
@@ -511,9 +515,11 @@ void DemSolver<D>::compute_forces(double h) {
   terms_.count("rolling_resistance", rolling_calls);
   terms_.count("buoyancy", buoyancy_calls);
   terms_.count("moving_walls", moving_wall_calls);
+  if (track_each_wall_) each_wall_force_sum_.resize(wall_count, Vec<D>::Zero());
   for (const WallPush& push : wall_push_) {  // in thread order
     wall_force_sum_ += push.all;
     moving_wall_force_sum_ += push.moving;
+    for (std::size_t k = 0; k < push.each.size(); ++k) each_wall_force_sum_[k] += push.each[k];
   }
   ++force_evaluations_;
   forces_valid_ = true;
@@ -694,6 +700,7 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
   }
   wall_force_sum_.setZero();
   moving_wall_force_sum_.setZero();
+  for (auto& f : each_wall_force_sum_) f.setZero();
   force_evaluations_ = 0;
   for (unsigned k = 0; k < substeps; ++k) {
     bool finite = true;
@@ -702,6 +709,7 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
         compute_forces(0.0);
         wall_force_sum_.setZero();  // the start's forces are no substep's
         moving_wall_force_sum_.setZero();
+        for (auto& f : each_wall_force_sum_) f.setZero();
         force_evaluations_ = 0;
       }
       auto t0 = Clock::now();
@@ -726,6 +734,9 @@ void DemSolver<D>::advance(double dt, unsigned substeps) {
   const double evaluations = std::max(1u, force_evaluations_);
   wall_force_ = wall_force_sum_ / evaluations;
   moving_wall_force_ = moving_wall_force_sum_ / evaluations;
+  each_wall_force_.resize(each_wall_force_sum_.size());
+  for (std::size_t k = 0; k < each_wall_force_sum_.size(); ++k)
+    each_wall_force_[k] = each_wall_force_sum_[k] / evaluations;
   // No wall stops a moving fixed particle: one that has left the tank ends the run.
   for (const std::size_t i : kinematic_) {
     for (const auto& plane : walls_.planes) {

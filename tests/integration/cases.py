@@ -796,7 +796,9 @@ def restart_probes_bitwise(bindir):
     header, body = rows[0], rows[1:]
     check(header == ["step", "time [s]", "gauge [m]", "sensor [Pa]", "flow.x [m/s]", "flow.y [m/s]",
                      "load.fluid.x [N/m]", "load.fluid.y [N/m]", "load.beads.x [N/m]",
-                     "load.beads.y [N/m]", "water_front [m]", "bead_front [m]", "bed [m]"],
+                     "load.beads.y [N/m]", "floor.fluid.x [N/m]", "floor.fluid.y [N/m]",
+                     "floor.beads.x [N/m]", "floor.beads.y [N/m]", "water_front [m]",
+                     "bead_front [m]", "bed [m]"],
           "probes.csv header: %s" % header)
     check([int(r[0]) for r in body] == list(range(301)),
           "probes.csv has a row per step from 0 to 300, it has steps %s" % [r[0] for r in body][:5])
@@ -817,6 +819,15 @@ def restart_probes_bitwise(bindir):
     check(abs(value(80, "water_front [m]") - 0.03) < 0.0015, "water front before the release")
     check(value(80, "bead_front [m]") <= 0.03 + 1e-9, "bead front beyond the gate")
     check(math.isnan(value(0, "load.fluid.x [N/m]")), "a force at t = 0, before any step")
+    # The water presses on the floor with at least its hydrostatic load rho g H W (0.045 m deep,
+    # 0.03 m wide) and at most that plus the submerged weight of the 60 settling beads, which
+    # their drag passes to the water (a 2D bead: a sphere per slab one diameter deep).
+    hydrostatic = rho_g * 0.045 * 0.03
+    submerged = 60 * (2500 - 1000) * G * math.pi / 6 * 2.7e-3 ** 2
+    floor = -value(90, "floor.fluid.y [N/m]")
+    check(hydrostatic * 0.98 < floor < (hydrostatic + submerged) * 1.02,
+          "the water's load on the floor %.3f N/m, outside [%.3f, %.3f]" %
+          (floor, hydrostatic, hydrostatic + submerged))
     # After it: the water runs out ahead of the beads.
     check(value(300, "water_front [m]") > value(300, "bead_front [m]") > 0.03,
           "fronts at the end: water %s, beads %s" % (value(300, "water_front [m]"),

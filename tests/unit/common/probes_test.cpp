@@ -113,6 +113,16 @@ TEST(Probes, RefusesWhatTheSceneCannotMeasure) {
   issue = refusal("  - {name: load, kind: force, on: gate}\n", no_gate);
   EXPECT_EQ(issue.key, "probes[0].on");
   EXPECT_NE(issue.message.find("no geometry.gate"), std::string::npos);
+  issue = refusal("  - {name: load, kind: force, on: tank.z_max}\n");
+  EXPECT_NE(issue.message.find("2D tank has no z faces"), std::string::npos);
+  issue = refusal("  - {name: load, kind: force, on: boxes.0}\n");
+  EXPECT_NE(issue.message.find("the scene has 0 geometry.boxes"), std::string::npos);
+  issue = refusal("  - {name: load, kind: force, on: tank.left}\n");
+  EXPECT_EQ(issue.key, "probes[0].on");
+  EXPECT_NE(issue.message.find("is no wall"), std::string::npos);
+  EXPECT_EQ(probes::force_target("tank.y_max").axis, 1);
+  EXPECT_TRUE(probes::force_target("tank.y_max").max);
+  EXPECT_EQ(probes::force_target("boxes.12").box, 12);
 }
 
 // A heap of four touching beads and one thrown ahead on its own: the front is the leading edge

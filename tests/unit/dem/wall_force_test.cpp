@@ -9,6 +9,7 @@
 
 #include "cosim/common/scene_sections.hpp"
 #include "cosim/dem/dem_solver.hpp"
+#include "cosim/dem/probes.hpp"
 #include "cosim/dem/scene_schema.hpp"
 #include "cosim/dem/scene_setup.hpp"
 
@@ -32,6 +33,12 @@ solid:
   const auto schema =
       cosim::scene::scene_schema(cosim::scene::unchecked_section("fluid"), solid_section_schema());
   auto solver = build_solver<2>(cosim::scene::Scene::parse(text, "gate.yaml", schema));
+  // The force probes that name single walls: the floor and the back wall.
+  std::vector<cosim::probes::Probe> probes(2);
+  for (auto& probe : probes) probe.kind = cosim::probes::Kind::Force;
+  probes[0].target = "tank.y_min";
+  probes[1].target = "tank.x_min";
+  track_probed_walls(solver, probes);
   const double dt = 1e-3;
   const unsigned substeps = static_cast<unsigned>(std::ceil(dt / solver.stable_dt()));
   for (int k = 0; k < 1500; ++k) solver.advance(dt, substeps);
@@ -50,4 +57,18 @@ solid:
   // mu = 0.2 of that push in y.
   EXPECT_GT(solver.moving_wall_force()(0), 0.01 * weight);
   EXPECT_LE(std::abs(solver.moving_wall_force()(1)), 0.2 * solver.moving_wall_force()(0) + 1e-12);
+  // One wall at a time: the floor carries what the side walls' friction does not; the back
+  // wall, like the gate, is pushed outwards; the walls one by one make the whole.
+  const auto floor = measure_probe(solver, probes[0]), back = measure_probe(solver, probes[1]);
+  std::printf("floor (%.4g, %.4g) N, back wall (%.4g, %.4g) N\n", floor[0], floor[1], back[0],
+              back[1]);
+  EXPECT_LT(floor[1], -0.8 * weight);
+  EXPECT_LT(back[0], -0.01 * weight);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < solver.walls().planes.size() + solver.walls().boxes.size(); ++k)
+    sum += solver.force_on_wall(k);
+  EXPECT_NEAR((sum - solver.wall_force()).norm(), 0.0, 1e-9 * weight);
+  EXPECT_NEAR(
+      (solver.force_on_wall(solver.walls().planes.size()) - solver.moving_wall_force()).norm(), 0.0,
+      1e-12 * weight);  // the gate, the only box
 }

@@ -27,6 +27,7 @@
 #include "cosim/isph/pressure_poisson_solver.hpp"
 #include "cosim/isph/solid_interaction.hpp"
 #include "cosim/isph/wall_faces.hpp"
+#include "cosim/isph/wall_force_tracker.hpp"
 
 namespace cosim::io {
 class StateWriter;
@@ -118,6 +119,7 @@ struct IsphSettings {
   std::optional<InteractionSettings> interaction;
   double lattice_volume = 0.0;  // m^3 (m^2 in 2D): volume per fluid particle of the initial lattice
   Vec<D> tank_lo = Vec<D>::Zero(), tank_hi = Vec<D>::Zero();  // the fluid domain (tank walls)
+  bool gate = false;  // the first box wall is the scene's gate, the scene's boxes follow
   // m/s: a faster fluid particle is a blow-up (a splash particle shot out by the relaxation);
   // the run stops rather than shrink its step towards zero. Infinite: no bound.
   double max_speed = std::numeric_limits<double>::infinity();
@@ -195,6 +197,12 @@ class IsphSolver {
   const SolidExchange<D>& exchange() const { return exchange_; }
   const std::vector<Vec<D>>& reaction_on_fluid() const { return reaction_; }
   bool couples_solids() const { return interaction_.has_value(); }
+  // The walls whose force the fluid reports one by one from the next step on (force probes on
+  // a tank face or a box); the force on all walls and on the moving ones is reported anyway.
+  void track_forces_on(std::vector<WallTarget> walls);
+  // N (N/m in 2D): the fluid's force on each tracked wall over the last step, in their order.
+  const std::vector<Vec<D>>& tracked_wall_forces() const { return tracker_.forces(); }
+  const std::vector<WallTarget>& tracked_walls() const { return tracker_.targets(); }
 
   void write_state(io::StateWriter& file) const;
   // The next pressure solve starts without what the last ones kept (cg_amg's multigrid
@@ -247,6 +255,11 @@ class IsphSolver {
   std::string state_failure(std::size_t i) const;  // why particle i fails check_state
   const PorousZone<D>& nearest_zone(const Vec<D>& x) const;
   Vec<D> wall_velocity(int wall) const;
+  // Whether boundary particle j belongs to a moving box (the gate): the force on the moving
+  // walls counts only those.
+  bool on_moving_wall(std::size_t j) const {
+    return p_.moving_wall[j] >= 0 && walls_[static_cast<std::size_t>(p_.moving_wall[j])].moving();
+  }
   bool walls_move() const;
 
   IsphSettings<D> s_;
@@ -281,6 +294,7 @@ class IsphSolver {
   // N per fluid particle over the step: what the walls (all, and the moving ones) gave it.
   std::vector<Vec<D>> from_walls_, from_moving_walls_;
   std::vector<WallFace<D>> faces_;       // the wetted wall faces (corrected gradient)
+  WallForceTracker<D> tracker_;          // the walls force probes name one by one
   std::vector<double> boundary_weight_;  // kernel weight of the fluid that reaches each particle
   std::size_t lattice_neighbours_ = 0;   // a full lattice's neighbours of a particle
   void sum_wall_forces();

@@ -17,4 +17,9 @@ namespace cosim::isph {
 template <int D>
 std::vector<double> measure_probe(const IsphSolver<D>& solver, const probes::Probe& probe);
 
+// Has the solver report the force on each wall that a force probe names one by one (a tank
+// face, a box), before the first step.
+template <int D>
+void track_probed_walls(IsphSolver<D>& solver, const std::vector<probes::Probe>& probes);
+
 }  // namespace cosim::isph

@@ -95,6 +95,12 @@ class DemSolver {
   // over the force evaluations of the last advance (one per substep).
   const Vec<D>& wall_force() const { return wall_force_; }
   const Vec<D>& moving_wall_force() const { return moving_wall_force_; }
+  // From the next advance on, also the force on each wall on its own (force probes that name
+  // one): force_on_wall(k) for the walls in the order of walls(): the planes, then the boxes.
+  void track_each_wall() { track_each_wall_ = true; }
+  Vec<D> force_on_wall(std::size_t k) const {
+    return k < each_wall_force_.size() ? each_wall_force_[k] : Vec<D>::Zero();
+  }
   std::vector<std::string> active_terms() const;
   // Evaluations of each physical term (contacts, particles or wall checks it was computed
   // for): a term the settings leave out stays at zero.
@@ -164,10 +170,13 @@ class DemSolver {
   // the last force evaluation, summed in thread order afterwards: the same sum on every run.
   struct alignas(64) WallPush {
     Vec<D> all = Vec<D>::Zero(), moving = Vec<D>::Zero();
+    std::vector<Vec<D>> each;  // per wall, when tracked
   };
   std::vector<WallPush> wall_push_;
   Vec<D> wall_force_ = Vec<D>::Zero(), moving_wall_force_ = Vec<D>::Zero();
   Vec<D> wall_force_sum_ = Vec<D>::Zero(), moving_wall_force_sum_ = Vec<D>::Zero();
+  bool track_each_wall_ = false;
+  std::vector<Vec<D>> each_wall_force_, each_wall_force_sum_;
   unsigned force_evaluations_ = 0;  // in this advance
 };
 
