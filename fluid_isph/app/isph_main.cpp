@@ -123,7 +123,10 @@ class SessionD : public protocol::PartnerSession {
     reply.set_time(request.time() + request.dt());
     reply.set_max_stable_dt(solver_.stable_dt());
     *reply.mutable_forces() = forces_of<D>(request.solids(), solver_);
+    const auto probes_start = std::chrono::steady_clock::now();
     probes_.sample(request.sample_probes(), measure(), reply.mutable_probes());
+    const double probe_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - probes_start).count();
     const IsphStepStats& st = solver_.last_stats();
     const IsphPhaseSeconds& after = solver_.phase_seconds();
     auto stat = [&](const char* name, double value) { protocol::add_stat(reply, name, value); };
@@ -141,6 +144,7 @@ class SessionD : public protocol::PartnerSession {
     stat("seconds_ppe_assembly", after.assembly - before.assembly);
     stat("seconds_ppe_solve", after.solve - before.solve);
     stat("seconds_other", after.other - before.other);
+    if (!probes_.all().empty()) stat("seconds_probes", probe_seconds);
     // Time per physical term this step (only the terms the scene names appear).
     for (const auto& term : solver_.term_times().entries()) {
       protocol::add_stat(reply, ("term_seconds." + term.name).c_str(),

@@ -67,25 +67,31 @@ double water_level(const IsphSolver<D>& solver, const Vec<D>& foot, const Vec<D>
   const auto& kernel = solver.kernel();
   const double support = kernel.support();
   const double rho0 = solver.settings().density;
-  // The particles within the kernel's reach of the line, by their height along it.
-  std::vector<std::pair<double, double>> near;  // (height, volume) ...
-  std::vector<double> off_line2;
+  // The particles within the kernel's reach of the line, sorted by their height along it, so
+  // that each point of the line sums only those within its kernel's height.
+  struct Near {
+    double height, off_line2, volume;
+  };
+  std::vector<Near> near;
   double top = 0.0;
   for (std::size_t j = 0; j < p.size(); ++j) {
     const Vec<D> d = p.position[j] - foot;
     const double height = d.dot(up);
     const double lateral2 = (d - height * up).squaredNorm();
     if (lateral2 >= support * support || height < -support) continue;
-    near.emplace_back(height, volume(p, j, rho0));
-    off_line2.push_back(lateral2);
+    near.push_back({height, lateral2, volume(p, j, rho0)});
     if (p.is_fluid(j)) top = std::max(top, height);
   }
+  std::stable_sort(near.begin(), near.end(),
+                   [](const Near& a, const Near& b) { return a.height < b.height; });
   auto fill = [&](double s) {
+    auto k = std::lower_bound(near.begin(), near.end(), s - support,
+                              [](const Near& n, double h) { return n.height < h; });
     double sum = 0.0;
-    for (std::size_t k = 0; k < near.size(); ++k) {
-      const double dh = near[k].first - s;
-      const double r2 = dh * dh + off_line2[k];
-      if (r2 < support * support) sum += near[k].second * kernel.w(std::sqrt(r2));
+    for (; k != near.end() && k->height < s + support; ++k) {
+      const double dh = k->height - s;
+      const double r2 = dh * dh + k->off_line2;
+      if (r2 < support * support) sum += k->volume * kernel.w(std::sqrt(r2));
     }
     return sum;
   };
