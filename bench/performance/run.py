@@ -11,8 +11,9 @@ Prints particle-steps per second, the per-phase split, peak memory per particle 
 of the largest process over the particles it holds) and how the time per step grows from N to
 4N; writes bench/results/performance.csv. STEPS scales the timed steps (default 1).
   bench/performance/run.py [--only fluid,dem,coupled,coupled_50k]
-coupled_50k (not in the default set): 43k fluid + 40k beads, 30 steps on 2 threads, for the
-exchange's share of a coupling step at about 50k + 50k.
+coupled_50k (not in the default set): 43k fluid + 40k beads, 400 steps on 2 threads (the gate
+rising from rest, about 20 mm by the end), for the exchange's share of a coupling step at about
+50k + 50k.
 """
 import argparse
 import csv
@@ -89,22 +90,18 @@ def dem_case(label, nx, ny, nz, threads, steps):
 
 def coupled_case(label, scale, threads, steps):
     """`scale`: the fluid spacing and bead diameter divided by it, the bead count times its
-    square. At 10 (43k fluid + 40k beads) the gate stays shut: opening it from rest at that
-    resolution shoots particles out from under its edge (docs/validation.md), and the exchange
-    does not depend on it."""
+    square; the gate rises from the start, on the solvers' defaults."""
     scene = yaml.safe_load(open(os.path.join(ROOT, "configs", "glass_bead_dam_break.yaml")))
     scene["time"]["end"] = steps * scene["time"]["dt"]
     scene["fluid"]["executable"] = os.path.join(BIN, "isph")
     scene["solid"]["executable"] = os.path.join(BIN, "dem")
-    scene["geometry"]["gate"]["start_time"] = 0.0 if scale < 10 else 1.0
+    scene["geometry"]["gate"]["start_time"] = 0.0
     if scale > 1:
         scene["fluid"]["particle_spacing"] /= scale
         fill = scene["solid"]["fill"][0]
         fill["diameter"] /= scale
         fill["count"] *= scale * scale
     if scale >= 10:
-        scene["fluid"]["ppe"] = {"solver": "cg_amg", "tolerance": 1e-6}
-        scene["fluid"]["pressure_gradient"] = "corrected"
         scene["coupling"]["timeout"] = 600
     scene["output"] = {"progress": "off"}
     scene["checkpoint"] = {"interval": 0}
@@ -143,7 +140,7 @@ def main():
             for label, size in (("N", 1), ("4N", 2)):
                 rows.append(coupled_case(label, size, threads, int(300 * scale)))
         if "coupled_50k" in parts and threads == 2:
-            rows.append(dict(coupled_case("50k", 10, threads, int(30 * scale)), part="coupled_50k"))
+            rows.append(dict(coupled_case("50k", 10, threads, int(400 * scale)), part="coupled_50k"))
     print("%-8s %-5s %7s %9s %10s %16s %12s  %s" % ("part", "case", "threads", "particles", "s/step",
                                                    "particle-steps/s", "MiB/1k part.", "split"))
     for r in rows:

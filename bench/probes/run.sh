@@ -24,7 +24,7 @@ probes:
   - {name: sensor, kind: pressure, position: [0.0, 0.01]}
   - {name: flow, kind: velocity, position: [0.05, 0.1]}
   - {name: surge, kind: front, of: fluid, direction: [1, 0]}
-  - {name: floor, kind: force, on: tank.y_min}
+  - {name: floor, kind: force, wall: tank.y_min}
 YAML
 OMP_NUM_THREADS=${THREADS:-2} "$root/build/bin/cosim" "$out/dam_break_probes.yaml" \
   --output "$out/dam_break_probes" --overwrite > /dev/null 2>&1

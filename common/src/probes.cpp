@@ -34,7 +34,7 @@ std::vector<double> normalized(std::vector<double> v) {
 
 // Which keys a probe of each kind takes beside name, kind and interval.
 struct KindKeys {
-  bool position = false, direction = false, on = false, of = false;
+  bool position = false, direction = false, wall = false, of = false;
 };
 
 KindKeys keys_of(Kind kind) {
@@ -67,12 +67,12 @@ void check_probe(const YAML::Node& node, const std::string& path, scene::ErrorSi
   demand("position", wanted.position,
          is_line(kind) ? " (the foot of its vertical line)" : " (the point it measures at)");
   demand("direction", wanted.direction, " (the direction the front advances in)");
-  demand("on", wanted.on, " (gate, walls, tank.x_min ... or boxes.N)");
-  if (node["on"]) {
+  demand("wall", wanted.wall, " (gate, walls, tank.x_min ... or boxes.N)");
+  if (node["wall"]) {
     try {
-      force_target(node["on"].as<std::string>());
+      force_target(node["wall"].as<std::string>());
     } catch (const std::invalid_argument& e) {
-      errors.add(node["on"].Mark(), path + ".on", e.what());
+      errors.add(node["wall"].Mark(), path + ".wall", e.what());
     }
   }
   demand("of", wanted.of, " (fluid or beads)");
@@ -157,19 +157,18 @@ scene::Key probes_section() {
                      "the probe's column in probes.csv (letters, digits, '_', '-'); unique"),
                  Key::choice("kind", kKindNames)
                      .required()
-                     .meaning(
-                         "water_level: the free surface's height above `position` on the "
-                         "vertical line up from it (fluid); pressure, velocity: at `position` "
-                         "(fluid); force: the fluid's and the beads' force `on` the gate or all "
-                         "walls; front: the furthest extent of the fluid or the beads (`of`) "
-                         "along `direction`; bed_height: the top of the beads above "
-                         "`position`. docs/probes.md says how each is measured"),
+                     .meaning("water_level: the free surface's height above `position` on the "
+                              "vertical line up from it (fluid); pressure, velocity: at `position` "
+                              "(fluid); force: the fluid's and the beads' force on a `wall`; "
+                              "front: the furthest extent of the fluid or the beads (`of`) "
+                              "along `direction`; bed_height: the top of the beads above "
+                              "`position`. docs/probes.md says how each is measured"),
                  Key::vector("position")
                      .unit("m")
                      .meaning("the point (pressure, velocity) or the foot of the vertical line "
                               "(water_level, bed_height)"),
                  Key::vector("direction").meaning("front: the direction it advances in"),
-                 Key::string("on").meaning(
+                 Key::string("wall").meaning(
                      "force: the wall: gate, walls (every wall together, the gate included), a "
                      "face of the tank (tank.x_min, tank.x_max, tank.y_min ... tank.z_max) or "
                      "one of the scene's boxes (boxes.0 for geometry.boxes[0], boxes.1, ...)"),
@@ -240,7 +239,7 @@ void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors
     Probe probe;
     probe.kind = kind_from_name(node["kind"].as<std::string>());
     if (node["of"]) probe.target = node["of"].as<std::string>();
-    if (node["on"]) probe.target = node["on"].as<std::string>();
+    if (node["wall"]) probe.target = node["wall"].as<std::string>();
     const std::string kind = node["kind"].as<std::string>();
     if (measured_by_fluid(probe) && !measured_by_solid(probe) && !root["fluid"]) {
       errors.add(node.Mark(), path,
@@ -252,7 +251,7 @@ void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors
       errors.add(node.Mark(), path,
                  "a " + kind + " probe measures the beads, and the scene has no 'solid' section");
     }
-    if (probe.kind == Kind::Force) check_force_target(node["on"], path + ".on", root, errors);
+    if (probe.kind == Kind::Force) check_force_target(node["wall"], path + ".wall", root, errors);
     if (is_line(probe.kind)) {
       double g2 = 0.0;
       for (double c : scene::as_vector(root["gravity"])) g2 += c * c;
@@ -279,7 +278,7 @@ std::vector<Probe> probes_of(const YAML::Node& root) {
     if (node["position"]) probe.position = scene::as_vector(node["position"]);
     if (node["direction"]) probe.direction = normalized(scene::as_vector(node["direction"]));
     if (is_line(probe.kind)) probe.direction = normalized(up);
-    if (node["on"]) probe.target = node["on"].as<std::string>();
+    if (node["wall"]) probe.target = node["wall"].as<std::string>();
     if (node["of"]) probe.target = node["of"].as<std::string>();
     probe.interval = node["interval"].as<double>();
     probes.push_back(std::move(probe));

@@ -26,8 +26,8 @@ probes:
   - {name: gauge, kind: water_level, position: [0.015, 0.0], interval: 1.0e-3}
   - {name: sensor, kind: pressure, position: [0.0, 0.005]}
   - {name: flow, kind: velocity, position: [0.02, 0.01], interval: 5.0e-4}
-  - {name: load, kind: force, on: gate}
-  - {name: floor, kind: force, on: tank.y_min, interval: 1.0e-3}
+  - {name: load, kind: force, wall: gate}
+  - {name: floor, kind: force, wall: tank.y_min, interval: 1.0e-3}
   - {name: water_front, kind: front, of: fluid, direction: [1, 0], interval: 2.0e-3}
   - {name: bead_front, kind: front, of: beads, direction: [1, 0], interval: 2.0e-3}
   - {name: bed, kind: bed_height, position: [0.015, 0.0], interval: 1.0e-3}

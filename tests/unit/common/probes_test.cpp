@@ -63,7 +63,7 @@ probes::Beads beads_of(const std::vector<std::array<double, 2>>& centres, double
 
 TEST(Probes, SceneListsThemInOrderWithTheirOwners) {
   const auto scene = with_probes(R"(  - {name: gauge, kind: water_level, position: [0.05, 0]}
-  - {name: load, kind: force, on: gate, interval: 0.01}
+  - {name: load, kind: force, wall: gate, interval: 0.01}
   - {name: run-out, kind: front, of: beads, direction: [2, 0]}
 )",
                                  kCoupled);
@@ -86,14 +86,14 @@ TEST(Probes, RefusesWhatAKindCannotUse) {
   auto issue = refusal("  - {name: p, kind: pressure}\n");
   EXPECT_EQ(issue.key, "probes[0].position");
   EXPECT_NE(issue.message.find("required for a pressure probe"), std::string::npos);
-  issue = refusal("  - {name: p, kind: pressure, position: [0.05, 0.05], on: gate}\n");
-  EXPECT_EQ(issue.key, "probes[0].on");
+  issue = refusal("  - {name: p, kind: pressure, position: [0.05, 0.05], wall: gate}\n");
+  EXPECT_EQ(issue.key, "probes[0].wall");
   EXPECT_NE(issue.message.find("does not apply to a pressure probe"), std::string::npos);
   issue = refusal("  - {name: f, kind: front, of: fluid}\n");
   EXPECT_EQ(issue.key, "probes[0].direction");
   issue = refusal("  - {name: f, kind: front, of: fluid, direction: [0, 0]}\n");
   EXPECT_EQ(issue.key, "probes[0].direction");
-  issue = refusal("  - {name: 'a b', kind: force, on: walls}\n");
+  issue = refusal("  - {name: 'a b', kind: force, wall: walls}\n");
   EXPECT_EQ(issue.key, "probes[0].name");
   issue = refusal("  - {name: p, kind: presure, position: [0.05, 0.05]}\n");
   EXPECT_EQ(issue.key, "probes[0].kind");
@@ -110,15 +110,15 @@ TEST(Probes, RefusesWhatTheSceneCannotMeasure) {
   EXPECT_NE(issue.message.find("no 'solid' section"), std::string::npos);
   std::string no_gate = kScene;
   no_gate.erase(no_gate.find("  gate:"), no_gate.find("fluid:") - no_gate.find("  gate:"));
-  issue = refusal("  - {name: load, kind: force, on: gate}\n", no_gate);
-  EXPECT_EQ(issue.key, "probes[0].on");
+  issue = refusal("  - {name: load, kind: force, wall: gate}\n", no_gate);
+  EXPECT_EQ(issue.key, "probes[0].wall");
   EXPECT_NE(issue.message.find("no geometry.gate"), std::string::npos);
-  issue = refusal("  - {name: load, kind: force, on: tank.z_max}\n");
+  issue = refusal("  - {name: load, kind: force, wall: tank.z_max}\n");
   EXPECT_NE(issue.message.find("2D tank has no z faces"), std::string::npos);
-  issue = refusal("  - {name: load, kind: force, on: boxes.0}\n");
+  issue = refusal("  - {name: load, kind: force, wall: boxes.0}\n");
   EXPECT_NE(issue.message.find("the scene has 0 geometry.boxes"), std::string::npos);
-  issue = refusal("  - {name: load, kind: force, on: tank.left}\n");
-  EXPECT_EQ(issue.key, "probes[0].on");
+  issue = refusal("  - {name: load, kind: force, wall: tank.left}\n");
+  EXPECT_EQ(issue.key, "probes[0].wall");
   EXPECT_NE(issue.message.find("is no wall"), std::string::npos);
   EXPECT_EQ(probes::force_target("tank.y_max").axis, 1);
   EXPECT_TRUE(probes::force_target("tank.y_max").max);

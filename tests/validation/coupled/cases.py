@@ -12,7 +12,17 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "tests", "integration"))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from harness import Run, check, main  # noqa: E402
-from run_frames import coupled_fronts, frames, read_frame  # noqa: E402
+from run_frames import frames, read_frame  # noqa: E402
+
+
+def probe_fronts(run_dir):
+    """Rows (t, water front, bead front) in m from the scene's front probes (probes.csv)."""
+    import csv
+    with open(os.path.join(run_dir, "probes.csv")) as f:
+        rows = list(csv.reader(f))
+    k_water, k_beads = rows[0].index("water_front [m]"), rows[0].index("bead_front [m]")
+    return [(float(r[1]), float(r[k_water]), float(r[k_beads])) for r in rows[1:]
+            if r[k_water] != "" and r[k_beads] != ""]
 
 
 def glass_bead_dam_break(bindir):
@@ -48,8 +58,8 @@ def _glass_bead_dam_break(bindir, interaction, *log_lines):
     d = scene["solid"]["fill"][0]["diameter"]
     gate_start = scene["geometry"]["gate"]["start_time"]
 
-    rows = coupled_fronts(run.run_dir, dx, d)
-    check(len(rows) >= 15, "only %d frames" % len(rows))
+    rows = probe_fronts(run.run_dir)
+    check(len(rows) >= 60, "only %d front samples" % len(rows))
     surging = [r for r in rows if r[0] >= gate_start + 0.04 and r[1] < tank_hi[0] - 2 * dx]
     check(len(surging) >= 5, "the surge was not followed: %s" % rows)
     for t, water, beads in surging:
@@ -78,7 +88,7 @@ def _glass_bead_dam_break(bindir, interaction, *log_lines):
     metrics = run.metrics()
     worst = np.max(np.abs(metrics["fluiddensity_error_mean"]))
     print("glass-bead dam break: worst mean density error %.4f, fronts %s" %
-          (worst, ["%.2f:%.3f/%.3f" % r for r in rows[::3]]))
+          (worst, ["%.2f:%.3f/%.3f" % r for r in rows[::12]]))
     check(worst < 0.01, "the mean interior density error reached %.4f" % worst)
     run.cleanup()
 

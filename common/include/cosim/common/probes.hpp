@@ -22,13 +22,13 @@ struct Probe {
   Kind kind = Kind::Pressure;
   std::vector<double> position;   // m: the point, or the foot of a vertical line
   std::vector<double> direction;  // unit: the front's direction; up (against gravity) for lines
-  std::string target;             // force: its `on` (ForceTarget); front: "fluid" or "beads"
+  std::string target;             // force: its `wall` (ForceTarget); front: "fluid" or "beads"
   double interval = 0.0;          // s between samples; 0: every coupling step
 };
 
 std::string kind_name(Kind kind);
 
-// What a force probe's `on` names: the gate, every wall together, a face of the tank
+// What a force probe's `wall` names: the gate, every wall together, a face of the tank
 // ("tank.x_min" ... "tank.z_max") or one of the scene's boxes ("boxes.N" for geometry.boxes[N]).
 struct ForceTarget {
   enum class Kind { Gate, Walls, TankFace, Box };
@@ -38,7 +38,7 @@ struct ForceTarget {
   int box = 0;       // Box: its index in geometry.boxes
 };
 // Throws std::invalid_argument for a name that is none of these.
-ForceTarget force_target(const std::string& on);
+ForceTarget force_target(const std::string& wall);
 
 // Numbers one sample of the probe holds: a vector for velocity and force, else one.
 std::size_t value_count(Kind kind, int dimension);
