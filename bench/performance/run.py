@@ -11,8 +11,8 @@ Prints particle-steps per second, the per-phase split, peak memory per particle 
 of the largest process over the particles it holds) and how the time per step grows from N to
 4N; writes bench/results/performance.csv. STEPS scales the timed steps (default 1).
   bench/performance/run.py [--only fluid,dem,coupled,coupled_50k]
-coupled_50k (not in the default set): 43k fluid + 40k beads, 400 steps on 2 threads (the gate
-rising from rest, about 20 mm by the end), for the exchange's share of a coupling step at about
+coupled_50k (not in the default set): 43k fluid + 40k beads, 0.04 s (400 steps of time.dt; the
+gate rises 27 mm from rest) on 2 threads, for the exchange's share of a coupling step at about
 50k + 50k.
 """
 import argparse
