@@ -249,7 +249,7 @@ TARGETS = {"hydrostatic": [0.02, 0.01, 0.005], "dam_break": [0.15, 0.10, 0.05],
            "settling": [0.10, 0.05, 0.02], "restitution": [0.01, 0.001],
            "packed_bed": [0.10, 0.05, 0.02],
            "glass_bead": [0.10, 0.05, 0.02],
-           "porous_dam_break": [0.03, 0.02]}  # m, the 0.02
+           "porous_dam_break": [0.03, 0.02]}  # m, the validation bound 0.02
 # Knob -> (scene key, the step size it sets), for the observed order error ~ size^p.
 ORDER_KNOBS = {"particle_spacing": ("fluid.particle_spacing", lambda v: float(v)),
                "dt": ("time.dt", lambda v: float(v)),

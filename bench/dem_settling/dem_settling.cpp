@@ -16,7 +16,7 @@
 
 using namespace cosim::dem;
 
-// The elastic-gas energy check of issue 4 at full size: e = 1, no friction, no gravity, no
+// The elastic-gas energy check at full size: e = 1, no friction, no gravity, no
 // rotation, the lattice beads flying with their random velocities; prints the largest relative
 // change of total energy over `steps` steps at `steps_per_contact`. `trace`: every 1000 steps
 // also the step, kinetic and elastic energy and the total's change (over the initial total)

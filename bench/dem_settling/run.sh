@@ -14,7 +14,7 @@ for threads in 1 2; do
   "$bin" --dim 2 --nx 100 --ny 100 --threads $threads --csv "$csv"         # 10k
   "$bin" --dim 2 --nx 250 --ny 200 --threads $threads --csv "$csv"         # 50k
 done
-# Issue 4's energy check at full size: 10k elastic frictionless beads, 1e5 steps.
+# The energy check at full size: 10k elastic frictionless beads, 1e5 steps.
 "$bin" --elastic --dim 3 --nx 22 --ny 22 --nz 21 --steps 100000 --threads 2  # default 20 per contact
 # Side by side with LIGGGHTS on the settled bed (10k and 50k, 1 and 2 threads / ranks, pairs
 # back to back) -> bench/results/dem_vs_liggghts.csv; says so and goes on when it is missing.

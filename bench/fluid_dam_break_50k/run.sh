@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Issue 7's fluid case: the Martin & Moyce dam break (configs/validation/isph_dam_break.yaml)
+# The fluid's speed case: the Martin & Moyce dam break (configs/validation/isph_dam_break.yaml)
 # at dx = a/160 (51,200 particles) with cg_amg, run with cosim to t = END (default 0.19 s,
 # T = t sqrt(2g/a) = 2.66). Prints, in the units the peer codes are compared in: steps and wall
 # seconds per simulated second (and per unit of T, the same for every column width), particle-
 # steps per second, the share of the PPE solve, the CG iterations, the front error against
 # Martin & Moyce at T = 1.22 / 2.00 / 2.55 (those the run reaches; the experiment's clock less
-# its release offset, and raw), the largest mean density error, and the ratio to issue 7's
+# its release offset, and raw), the largest mean density error, and the ratio to the
 # yardstick (a WCSPH code as fast per step as our loops outside the pressure system, at 50,000
 # steps per simulated second at a = 0.1 m); appends a row to
 # bench/results/fluid_dam_break_50k.csv. Knobs (each left out of the scene unless given, so
@@ -97,7 +97,7 @@ row = {
     "cg_iterations_mean": round(m["fluidppe_iterations"].mean(), 1),
     "density_error_max_mean": round(float(np.abs(m["fluiddensity_error_mean"]).max()), 4),
 }
-# Issue 7's yardstick: a WCSPH code as fast per step as our loops outside the pressure system
+# The yardstick: a WCSPH code as fast per step as our loops outside the pressure system
 # (neighbour search, kernel sums, the other terms), at 50,000 steps per simulated second at
 # a = 0.1 m, that is 3,570 per unit of T (its step scales with h / c0, and c0 with sqrt(g a)).
 wcsph_step = (m["fluidseconds_neighbours"].sum() + m["fluidseconds_other"].sum()) / len(m)
@@ -117,8 +117,8 @@ print("front against Martin & Moyce (its clock less the release offset %g): " % 
       ", ".join("T = %.2f %+.1f %% (raw %+.1f %%)" % (T, e, raw[T]) for T, e in errors.items()) +
       "; largest mean density error %.2f %%" % (100 * row["density_error_max_mean"]))
 print("a WCSPH code as fast per step as our loops outside the pressure system (%.1f ms here), "
-      "at issue 7's 50,000 steps per simulated second at a = 0.1 m (3,570 per unit of T): "
-      "%.1f wall s per unit of T; ours %.3f of it (the issue asks at most 1/3); "
+      "at 50,000 steps per simulated second at a = 0.1 m (3,570 per unit of T): "
+      "%.1f wall s per unit of T; ours %.3f of it (the target: at most 1/3); "
       "bench/fluid_dam_break_50k/wcsph_pysph.py times a real one (PySPH)" %
       (1e3 * wcsph_step, row["wcsph_like_ours_wall_s_per_T"], row["over_wcsph_like_ours"]))
 path = os.path.join(os.path.dirname(run), "..", "fluid_dam_break_50k.csv")
@@ -126,7 +126,7 @@ old_rows = []
 if os.path.exists(path):  # rows of earlier runs keep their values; new columns stay empty there
     with open(path) as f:
         old_rows = list(csv.DictReader(f))
-    for r in old_rows:  # rows from before session 10 hold the raw-clock error only
+    for r in old_rows:  # the oldest rows hold the raw-clock error only
         for T in ref:
             key = "front_error_T%.2f_pct" % T
             if "raw_" + key not in r:

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A weakly compressible SPH code on the same dam break, for issue 7's side-by-side figures.
+"""A weakly compressible SPH code on the same dam break, for the side-by-side figures of docs/performance.md.
 
 Runs the WCSPH scheme of PySPH's dam-break example (Debian package python3-pysph: Tait equation
 of state with c0 = 10 sqrt(2 g 2a), continuity equation, artificial viscosity 0.1, XSPH,
@@ -11,8 +11,7 @@ steps in this version, measured at a/80).
 
 The column is set here, not by the example: the example gives every particle the smoothing
 length and mass of its default spacing (h = 1.3 x 0.03 m, m = 0.03^2 rho) whatever --dx says,
-which at a/160 is a kernel 6 spacings wide and a step 15 times slower (session 11 timed that
-by mistake: 0.586 s per step). Here h = 1.3 dx and m = dx^2 rho, particle centres from dx to a
+which at a/160 is a kernel 6 spacings wide and a step 15 times slower (0.586 s per step). Here h = 1.3 dx and m = dx^2 rho, particle centres from dx to a
 and 2a with the wall midway between its first dummy row (x = 0) and the first fluid row, as
 our scene has it.
 
@@ -20,7 +19,7 @@ Two modes:
 
   - default: STEPS steps (default 40) timed, and printed in the units of run.sh: wall seconds
     per step, particle-steps per second, wall seconds per simulated second at the a = 0.1 m of
-    our scene with issue 7's 50,000 steps per simulated second and with the example's own
+    our scene with the yardstick's 50,000 steps per simulated second and with the example's own
     step (0.125 h / c0 scales with sqrt(a), so its steps per unit of T do not depend on a);
     the same for our ISPH from the last row of bench/results/fluid_dam_break_50k.csv and the
     ratio;
@@ -46,7 +45,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RESULTS = os.path.join(ROOT, "bench", "results")
 EXAMPLES = "/usr/lib/python3/dist-packages/pysph/examples"
-ISSUE_WCSPH_STEPS_PER_S = 50000.0  # issue 7: a WCSPH code at this resolution, a = 0.1 m
+ISSUE_WCSPH_STEPS_PER_S = 50000.0  # the yardstick: a WCSPH code at this resolution, a = 0.1 m
 OUR_A = 0.1  # m, the column width of configs/validation/isph_dam_break.yaml
 A = 1.0  # m, the column width of PySPH's example
 G = 9.81
@@ -154,7 +153,7 @@ def main():
            row["particle_steps_per_s"]))
     print("  at a = %g m: its own step is %.0f steps and %.0f wall s per simulated s" %
           (OUR_A, own_steps_per_s, row["wall_s_per_simulated_s_own_dt"]) +
-          ("; at issue 7's 50,000 steps per simulated s, %.0f wall s" %
+          ("; at the yardstick's 50,000 steps per simulated s, %.0f wall s" %
            row["wall_s_per_simulated_s_50k_steps"] if scheme == "wcsph" else ""))
     if surge:
         sys.path.insert(0, os.path.join(ROOT, "scripts"))
@@ -182,7 +181,7 @@ def main():
             row["isph_wall_s_per_simulated_s"] = isph
             row["isph_over_wcsph_50k_steps"] = round(isph / row["wall_s_per_simulated_s_50k_steps"], 3)
             print("  our ISPH (last row of %s: dx %s m, %s threads): %.0f wall s per simulated s, "
-                  "%.3f of the WCSPH's at 50,000 steps (issue 7 asks at most 1/3)" %
+                  "%.3f of the WCSPH's at 50,000 steps (the target: at most 1/3)" %
                   (os.path.relpath(ours, ROOT), last["dx_m"], last["threads"], isph,
                    row["isph_over_wcsph_50k_steps"]))
     append_row(row)

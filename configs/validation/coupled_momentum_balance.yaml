@@ -1,4 +1,4 @@
-# Momentum balance of fluid plus beads (issue 5): a cloud of 40 glass beads (d = 2.7 mm, 2500
+# Momentum balance of fluid plus beads: a cloud of 40 glass beads (d = 2.7 mm, 2500
 # kg/m^3) sinking through still water in a 2D tank, with the conservative momentum exchange.
 # validation.coupled.MomentumBalance* checks at every coupling step that the fluid's and the
 # beads' momentum change by gravity and the walls alone, to round-off; the cloud starts in the

@@ -1,4 +1,4 @@
-# Momentum balance of fluid plus beads in 3D (issue 5; the 2D case is
+# Momentum balance of fluid plus beads in 3D (the 2D case is
 # coupled_momentum_balance.yaml, whose comment says what is checked): 20 glass beads (d = 2.7
 # mm, 2500 kg/m^3) sink through still water in a 30 mm square tank, dx = 3 mm, and land on the
 # floor at about 0.15 s; conservative momentum exchange, the DEM with symplectic Euler.

@@ -5,8 +5,8 @@
 # the beads roll off). The flanks are measured along x and y through the centre (the heap on a
 # square base is not a cone: its faces meet the edges' midpoints at the angle of repose).
 # The outlet is 27 mm (10 d) above the base and ends 4 d above the heap's apex, as the
-# fixed-funnel method keeps the funnel close to the heap (session 13): from 25 d above the base
-# the beads hit the heap at about 1.1 m/s and kept its flanks at 20.5 degrees whatever the
+# fixed-funnel method keeps the funnel close to the heap: from 25 d above the base the beads
+# would hit the heap at about 1.1 m/s and keep its flanks at 20.5 degrees whatever the
 # friction (mu = 0.2 and 0.4 both 20.5); from 10 d, 23.0 and 25.8 (docs/validation.md).
 # build/bin/dem_pile configs/validation/dem_pile_3d.yaml (3-4 minutes on 2 cores; run by
 # bench/dem_pile/run.sh); docs/validation.md has the result.

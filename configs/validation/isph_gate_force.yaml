@@ -5,7 +5,7 @@
 # whole run, at every step, the fluid's momentum changes by gravity and the walls' force alone
 # (to round-off: each pair of Eq. 14 and of the viscous term gives its two particles equal and
 # opposite momentum in clear water); and the volume within 0.5 % at every step (the still
-# water read up to 0.61 % at the step of 2 ms this scene had until session 14; 0.39 % at 1 ms).
+# water reads up to 0.61 % at a step of 2 ms, 0.39 % at this scene's 1 ms).
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 0.7, dt: 1.0e-3}

@@ -1343,7 +1343,7 @@ void IsphSolver<D>::read_state(const io::StateReader& file) {
   }
   // Porosity and density follow from the positions; recompute them as a step would.
   std::vector<double> porosity;
-  if (file.has("porosity")) {  // checkpoints before session 9 lack it
+  if (file.has("porosity")) {  // older checkpoints lack it
     porosity = file.doubles("porosity");
     if (porosity.size() != p_.size())
       throw IsphError("checkpoint '" + file.path() + "': porosity has the wrong size");

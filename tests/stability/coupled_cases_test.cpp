@@ -175,11 +175,9 @@ TEST(CoupledHardCases, SingleFastBeadAtHighPorosity) {
   EXPECT_LT(speed, 0.5) << "the drag did not brake the bead";
   EXPECT_GT(bead.position[0](1), 0.0);
   EXPECT_LT(b.worst_density, 0.01);
-  // Since session 12 (the scene's relaxation time, docs/validation.md): the pressure within ten
-  // times the hydrostatic one, and the energy of water and bead never above its start by more
-  // than 1 % of the bead's kinetic energy (drag, viscosity and contacts only dissipate). Before,
-  // with alpha = 0.2 per step at this dt, spikes reached 27 rho g H and the energy rose by about
-  // the bead's kinetic energy.
+  // The pressure within ten times the hydrostatic one, and the energy of water and bead never
+  // above its start by more than 1 % of the bead's kinetic energy (drag, viscosity and contacts
+  // only dissipate).
   EXPECT_LT(b.worst_pressure, 10.0 * rho * g * depth);
   EXPECT_LT(b.total_energy_rise, 0.01 * kinetic0 / d);
 }
@@ -208,7 +206,7 @@ TEST(CoupledHardCases, JetOfBeadsIntoStillWater) {
   // Within ten times the hydrostatic plus the stagnation pressure of the jet (1.5 m/s).
   EXPECT_LT(b.worst_pressure, 10.0 * (rho * g * depth + 0.5 * rho * 1.5 * 1.5));
   // The energy of water and beads never above its start by more than 1 % of what the beads
-  // bring (since session 12's scene settings; before, +6 %).
+  // bring.
   EXPECT_LT(b.total_energy_rise, 0.01 * budget);
 }
 

@@ -211,8 +211,8 @@ void porous_dam_break(const cosim::validation::SceneEdits& edits, double toleran
 }  // namespace
 
 // The scene: the resistance constants of Jensen et al. (2014), with which the published VOF
-// reproduction of this case runs (OpenFOAM's porousDamBreak). The 0.02 m and 0.5 %:
-// measured 0.019 / 0.014 / 0.014 / 0.011 / 0.010 m and 0.47 % (docs/validation.md).
+// reproduction of this case runs (OpenFOAM's porousDamBreak). Bounds: 0.02 m for each profile
+// and the volume within 0.5 % (docs/validation.md has the figures).
 TEST(PorousDamBreak, ProfilesWithinTwoCentimetresWithJensenConstants) {
   porous_dam_break({}, 0.02, 0.005);
 }
