@@ -76,6 +76,10 @@ void check_probe(const YAML::Node& node, const std::string& path, scene::ErrorSi
     }
   }
   demand("of", wanted.of, " (fluid or beads)");
+  if (node["diameter"] && kind != Kind::Pressure) {
+    errors.add(node["diameter"].Mark(), path + ".diameter",
+               "does not apply to a " + kind_text + " probe; only a pressure sensor has one");
+  }
   if (node["direction"]) {
     double norm2 = 0.0;
     for (double c : scene::as_vector(node["direction"])) norm2 += c * c;
@@ -168,6 +172,12 @@ scene::Key probes_section() {
                      .meaning("the point (pressure, velocity) or the foot of the vertical line "
                               "(water_level, bed_height)"),
                  Key::vector("direction").meaning("front: the direction it advances in"),
+                 Key::number("diameter")
+                     .unit("m")
+                     .above(0)
+                     .meaning("pressure: a sensor this wide on the face of a wall (the tank or a "
+                              "box) at `position`, reading the mean pressure over it; without "
+                              "it, the pressure at the point"),
                  Key::string("wall").meaning(
                      "force: the wall: gate, walls (every wall together, the gate included), a "
                      "face of the tank (tank.x_min, tank.x_max, tank.y_min ... tank.z_max) or "
@@ -252,6 +262,12 @@ void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors
                  "a " + kind + " probe measures the beads, and the scene has no 'solid' section");
     }
     if (probe.kind == Kind::Force) check_force_target(node["wall"], path + ".wall", root, errors);
+    if (node["diameter"] && node["position"] &&
+        face_normal_at(root, scene::as_vector(node["position"])).empty()) {
+      errors.add(node["position"].Mark(), path + ".position",
+                 "a sensor with a diameter sits on the face of a wall, and this point is on none "
+                 "(a tank face or a face of geometry.boxes)");
+    }
     if (is_line(probe.kind)) {
       double g2 = 0.0;
       for (double c : scene::as_vector(root["gravity"])) g2 += c * c;
@@ -261,6 +277,44 @@ void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors
       }
     }
   }
+}
+
+std::vector<double> face_normal_at(const YAML::Node& root, const std::vector<double>& point) {
+  const YAML::Node geometry = root["geometry"];
+  if (!geometry) return {};
+  const std::size_t d = point.size();
+  // The face of the box [lo, hi] that the point lies on, seen from outside (outward true) or
+  // from inside: the normal towards the fluid.
+  auto on_box = [&](const std::vector<double>& lo, const std::vector<double>& hi,
+                    bool outward) -> std::vector<double> {
+    double size = 0.0;
+    for (std::size_t a = 0; a < d; ++a) size = std::max(size, hi[a] - lo[a]);
+    const double tolerance = 1e-9 * size;
+    for (std::size_t a = 0; a < d; ++a) {
+      for (int side = 0; side < 2; ++side) {
+        const double plane = side ? hi[a] : lo[a];
+        if (std::abs(point[a] - plane) > tolerance) continue;
+        bool within = true;
+        for (std::size_t b = 0; b < d; ++b)
+          if (b != a && (point[b] < lo[b] - tolerance || point[b] > hi[b] + tolerance))
+            within = false;
+        if (!within) continue;
+        std::vector<double> normal(d, 0.0);
+        normal[a] = (side ? 1.0 : -1.0) * (outward ? 1.0 : -1.0);
+        return normal;
+      }
+    }
+    return {};
+  };
+  if (const YAML::Node tank = geometry["tank"]) {
+    auto n = on_box(scene::as_vector(tank["min"]), scene::as_vector(tank["max"]), false);
+    if (!n.empty()) return n;
+  }
+  for (const auto& box : geometry["boxes"]) {
+    auto n = on_box(scene::as_vector(box["min"]), scene::as_vector(box["max"]), true);
+    if (!n.empty()) return n;
+  }
+  return {};
 }
 
 std::vector<Probe> probes_of(const YAML::Node& root) {
@@ -281,6 +335,10 @@ std::vector<Probe> probes_of(const YAML::Node& root) {
     if (node["wall"]) probe.target = node["wall"].as<std::string>();
     if (node["of"]) probe.target = node["of"].as<std::string>();
     probe.interval = node["interval"].as<double>();
+    if (node["diameter"]) {  // a sensor on a wall's face: its normal, into the fluid
+      probe.diameter = node["diameter"].as<double>();
+      probe.direction = face_normal_at(root, probe.position);
+    }
     probes.push_back(std::move(probe));
   }
   return probes;

@@ -57,6 +57,45 @@ PointSums<D> sums_at(const IsphSolver<D>& solver, const Vec<D>& x) {
   return s;
 }
 
+// The pressure at a point: NaN where fluid fills less than a quarter of its kernel.
+template <int D>
+double pressure_at(const IsphSolver<D>& solver, const Vec<D>& x) {
+  const PointSums<D> s = sums_at(solver, x);
+  return s.fluid_fill < 0.25 ? kNaN : s.pressure / s.all_weight;
+}
+
+// The mean pressure over a sensor `diameter` wide on a wall face (a segment in 2D, a disc in
+// 3D) centred at x, with the face's normal n: the pressure at points a quarter spacing apart
+// over it, a point the water does not reach counting as the air's 0; NaN where none is wet.
+template <int D>
+double sensor_pressure(const IsphSolver<D>& solver, const Vec<D>& x, const Vec<D>& n,
+                       double diameter) {
+  const double radius = 0.5 * diameter;
+  const int half =
+      std::max(2, static_cast<int>(std::ceil(radius / (0.25 * solver.settings().spacing))));
+  const double step = radius / half;
+  Vec<D> t1 = Vec<D>::Zero(), t2 = Vec<D>::Zero();  // tangents of the face
+  if constexpr (D == 2) {
+    t1 << -n(1), n(0);
+  } else {
+    t1 = (std::abs(n(0)) < 0.9 ? Vec<D>::UnitX() : Vec<D>::UnitY()).cross(n).normalized();
+    t2 = n.cross(t1);
+  }
+  double sum = 0.0;
+  int points = 0, wet = 0;
+  for (int u = -half; u <= half; ++u) {
+    for (int v = (D == 3 ? -half : 0); v <= (D == 3 ? half : 0); ++v) {
+      if (u * u + v * v > half * half) continue;  // inside the disc
+      const double p = pressure_at(solver, Vec<D>(x + u * step * t1 + v * step * t2));
+      ++points;
+      if (std::isnan(p)) continue;
+      sum += p;
+      ++wet;
+    }
+  }
+  return wet == 0 ? kNaN : sum / points;
+}
+
 // The free surface's height above the foot on the line up from it: the first point, going up
 // in quarter spacings, where the kernel is less than half filled by fluid and walls (a wall
 // counts as filled, so that a foot on the floor starts inside), interpolated linearly between
@@ -195,10 +234,12 @@ std::vector<double> measure_probe(const IsphSolver<D>& solver, const probes::Pro
   switch (probe.kind) {
     case Kind::WaterLevel:
       return {water_level(solver, vec_of<D>(probe.position), vec_of<D>(probe.direction))};
-    case Kind::Pressure: {
-      const PointSums<D> s = sums_at(solver, vec_of<D>(probe.position));
-      return {s.fluid_fill < 0.25 ? kNaN : s.pressure / s.all_weight};
-    }
+    case Kind::Pressure:
+      if (probe.diameter > 0.0) {
+        return {sensor_pressure(solver, vec_of<D>(probe.position), vec_of<D>(probe.direction),
+                                probe.diameter)};
+      }
+      return {pressure_at(solver, vec_of<D>(probe.position))};
     case Kind::Velocity: {
       const PointSums<D> s = sums_at(solver, vec_of<D>(probe.position));
       std::vector<double> v(D, kNaN);

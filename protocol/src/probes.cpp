@@ -19,6 +19,7 @@ v1::Probe probe_message(const probes::Probe& probe) {
   message.mutable_position()->Assign(probe.position.begin(), probe.position.end());
   message.mutable_direction()->Assign(probe.direction.begin(), probe.direction.end());
   message.set_target(probe.target);
+  message.set_diameter(probe.diameter);
   return message;
 }
 
@@ -46,6 +47,10 @@ probes::Probe probe_of(const v1::Probe& message, unsigned dimension) {
   probe.position = vector(message.position(), "position");
   probe.direction = vector(message.direction(), "direction");
   probe.target = message.target();
+  probe.diameter = message.diameter();
+  if (!(probe.diameter >= 0.0) || (probe.diameter > 0.0 && probe.direction.empty()))
+    reject("Probe " + std::to_string(message.id()) + " has diameter " +
+           std::to_string(probe.diameter) + " without the normal of its wall face");
   return probe;
 }
 

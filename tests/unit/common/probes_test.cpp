@@ -120,6 +120,16 @@ TEST(Probes, RefusesWhatTheSceneCannotMeasure) {
   issue = refusal("  - {name: load, kind: force, wall: tank.left}\n");
   EXPECT_EQ(issue.key, "probes[0].wall");
   EXPECT_NE(issue.message.find("is no wall"), std::string::npos);
+  issue = refusal("  - {name: s, kind: pressure, position: [0.05, 0.05], diameter: 0.01}\n");
+  EXPECT_EQ(issue.key, "probes[0].position");
+  EXPECT_NE(issue.message.find("sits on the face of a wall"), std::string::npos);
+  issue = refusal("  - {name: s, kind: velocity, position: [0.3, 0.05], diameter: 0.01}\n");
+  EXPECT_EQ(issue.key, "probes[0].diameter");
+  // On the tank's far wall: its normal points back into the water.
+  const auto sensor = probes::probes_of(
+      with_probes("  - {name: s, kind: pressure, position: [0.3, 0.05], diameter: 0.01}\n").root());
+  EXPECT_EQ(sensor[0].direction, (std::vector<double>{-1.0, 0.0}));
+  EXPECT_DOUBLE_EQ(sensor[0].diameter, 0.01);
   EXPECT_EQ(probes::force_target("tank.y_max").axis, 1);
   EXPECT_TRUE(probes::force_target("tank.y_max").max);
   EXPECT_EQ(probes::force_target("boxes.12").box, 12);

@@ -68,6 +68,25 @@ TEST_F(StillColumn, PressureIsHydrostatic) {
   }
 }
 
+// A sensor 2 cm wide on the side wall reads the mean of the linear pressure over it, the
+// pressure at its centre; one across the surface the mean over its wet half and its dry half,
+// rho g (h/2)^2 / (2 h) for a width h centred on the surface.
+TEST_F(StillColumn, SensorOnTheWallReadsItsMeanPressure) {
+  auto sensor = [](double y, double width) {
+    auto p = probe(probes::Kind::Pressure, {0.1, y}, {-1.0, 0.0});
+    p.diameter = width;
+    return read(p);
+  };
+  const double scale = kRho * kG * kDepth;
+  for (double y : {0.02, 0.1, 0.17})
+    EXPECT_NEAR(sensor(y, 0.02), kRho * kG * (kDepth - y), 0.01 * scale) << "at y = " << y;
+  const double across = sensor(kDepth, 0.04);
+  std::printf("sensor across the surface: %.2f Pa, hydrostatic %.2f Pa\n", across,
+              kRho * kG * 0.02 * 0.02 / 2 / 0.04);
+  EXPECT_NEAR(across, kRho * kG * 0.02 * 0.02 / 2 / 0.04, 0.01 * scale);
+  EXPECT_TRUE(std::isnan(sensor(0.28, 0.02)));  // dry
+}
+
 TEST_F(StillColumn, WaterLevelIsTheDepthWithinHalfASpacing) {
   for (double x : {0.05, 0.5 * kDx, 0.1 - 0.5 * kDx}) {
     EXPECT_NEAR(read(probe(probes::Kind::WaterLevel, {x, 0.0}, {0.0, 1.0})), kDepth, 0.5 * kDx)

@@ -24,6 +24,8 @@ struct Probe {
   std::vector<double> direction;  // unit: the front's direction; up (against gravity) for lines
   std::string target;             // force: its `wall` (ForceTarget); front: "fluid" or "beads"
   double interval = 0.0;          // s between samples; 0: every coupling step
+  double diameter = 0.0;          // m: a pressure sensor's width on a wall face (direction: its
+                                  // normal, into the fluid); 0: a point
 };
 
 std::string kind_name(Kind kind);
@@ -54,6 +56,10 @@ scene::Key probes_section();
 // What the section cannot check alone: unique names, and the sections and gravity its probes
 // need.
 void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors);
+
+// The unit normal, into the fluid, of the wall face (a tank face or a face of a box in
+// geometry.boxes) that `point` lies on; empty when it lies on none.
+std::vector<double> face_normal_at(const YAML::Node& root, const std::vector<double>& point);
 
 // The probes of a validated scene, in its order, their directions normalized.
 std::vector<Probe> probes_of(const YAML::Node& root);
