@@ -90,7 +90,7 @@ class SessionD : public protocol::PartnerSession {
     track_probed_walls(solver_, probes_.all());
     output_dir_ = output_dir;
     frames_.emplace(output_dir, "fluid", D);
-    write_frame(0);
+    if (!request.resuming()) write_frame(0);  // else the frames come back with the checkpoint
     v1::InitReply reply;
     reply.set_max_stable_dt(solver_.stable_dt());
     reply.set_particle_count(solver_.particles().fluid_count);

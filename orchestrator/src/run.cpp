@@ -164,10 +164,12 @@ class Coupler {
     }
   }
 
-  void initialize() {
+  // resuming: a Restore follows, and the partners are told so (they write no t0 frame).
+  void initialize(bool resuming) {
     const std::string scene_text = scene_.text();
     if (solid_) {
       auto request = init_request("solid");
+      request.mutable_init()->set_resuming(resuming);
       const auto reply = solid_->request(std::move(request), v1::Envelope::kInitReply, "Init");
       solids_ = reply.init_reply().solids();
       checked(*solid_, [&] {
@@ -185,6 +187,7 @@ class Coupler {
     }
     if (fluid_) {
       auto request = init_request("fluid");
+      request.mutable_init()->set_resuming(resuming);
       *request.mutable_init()->mutable_solids() = solids_;
       const auto reply = fluid_->request(std::move(request), v1::Envelope::kInitReply, "Init");
       forces_ = reply.init_reply().forces();
@@ -826,7 +829,7 @@ int run_unguarded(const RunOptions& options) {
     coupler.emplace(std::move(*scene), run_dir, scene_dir);
     coupler->record_files_into(&folder);
     coupler->start_partners();
-    coupler->initialize();
+    coupler->initialize(manifest.has_value());
     if (manifest) coupler->restore(*manifest);
     const bool complete = coupler->run(options.stop_at_step);
     coupler->shutdown(complete ? "end of run" : "stopped");

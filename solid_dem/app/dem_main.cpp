@@ -39,7 +39,7 @@ class SessionD : public protocol::PartnerSession {
       throw PartnerFailure(v1::Error::CODE_BAD_SCENE, e.what());
     }
     frames_.emplace(output_dir, "solid", D);
-    write_frame(0);
+    if (!request.resuming()) write_frame(0);  // else the frames come back with the checkpoint
     v1::InitReply reply;
     reply.set_max_stable_dt(solver_.stable_dt());
     reply.set_particle_count(solver_.particles().size());

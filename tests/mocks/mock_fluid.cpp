@@ -24,7 +24,7 @@ class MockFluid : public protocol::PartnerHandler {
     momentum_.assign(3, 0.0);
     frames_.emplace(request.output_dir(), "fluid", dim_);
     const auto forces = drag(request.solids());
-    write_frame(0, 0.0, request.solids(), forces);
+    if (!request.resuming()) write_frame(0, 0.0, request.solids(), forces);
     v1::InitReply reply;
     reply.set_max_stable_dt(faults_.max_dt);
     *reply.mutable_forces() = forces;

@@ -62,7 +62,8 @@ class MockFluid:
         self.viscosity = float(fluid.get("kinematic_viscosity", 1e-6))
         self.output_dir = request.output_dir
         forces = self.drag(request.solids)
-        self.write_frame(0, 0.0, request.solids, forces)
+        if not request.resuming:  # a resumed run has its t = 0 frame already
+            self.write_frame(0, 0.0, request.solids, forces)
         reply.max_stable_dt = math.inf
         reply.forces.CopyFrom(forces)
         reply.active_terms.append("Stokes drag (Python)")

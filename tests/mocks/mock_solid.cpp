@@ -32,7 +32,7 @@ class MockSolid : public protocol::PartnerHandler {
       density_.push_back(p["density"].as<double>());
     }
     frames_.emplace(request.output_dir(), "solid", dim_);
-    write_frame(0, 0.0);
+    if (!request.resuming()) write_frame(0, 0.0);
     v1::InitReply reply;
     reply.set_max_stable_dt(faults_.max_dt);
     reply.set_particle_count(ids_.size());
