@@ -438,10 +438,19 @@ def _straight_and_split(bindir, scene, stop_at):
     split("--stop-at-step", str(stop_at))
     split.expect_exit(0)
     split.expect_log("stopping after step %d" % stop_at)
+    first_frames = glob_frames(split.run_dir, "_000000.h5")
+    written = {path: os.stat(path).st_mtime_ns for path in first_frames}
     split(restart=split.latest_manifest())
     split.expect_exit(0)
     split.expect_log("restored step %d" % stop_at)
+    for path, mtime in written.items():  # InitRequest.resuming: no partner rewrites its t0 frame
+        check(os.stat(path).st_mtime_ns == mtime, "the resumed run rewrote %s" % path)
     return straight, split
+
+
+def glob_frames(run_dir, suffix):
+    folder = os.path.join(run_dir, "frames")
+    return [os.path.join(folder, n) for n in sorted(os.listdir(folder)) if n.endswith(suffix)]
 
 
 def _restart_bitwise(bindir, scene, stop_at):
