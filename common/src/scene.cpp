@@ -46,7 +46,7 @@ class Validator {
     const std::size_t issues_before = errors_.issues().size();
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string name = it->first.as<std::string>();
-      if (!schema.child(name)) {
+      if (!schema.child(name) && !schema.is_open) {
         std::string message = "unknown key '" + name + "'";
         message += path.empty() ? " at the top level" : " in section '" + path + "'";
         if (auto guess = nearest(name, names)) message += "; did you mean '" + *guess + "'?";

@@ -26,6 +26,14 @@ Key unchecked_section(const std::string& name) {
   return Key::free(name);
 }
 
+Key foreign_partner_section(const std::string& role) {
+  return Key::section(role, partner_keys(role))
+      .open()
+      .meaning("The " + role +
+               " partner, a program other than the built-in one: cosim checks "
+               "the keys above, the partner the rest at Init.");
+}
+
 namespace {
 
 Key time_section() {

@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <sstream>
 
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -37,6 +38,30 @@ using Clock = std::chrono::steady_clock;
 
 scene::Key full_scene_schema() {
   return scene::scene_schema(isph::fluid_section_schema(), dem::solid_section_schema());
+}
+
+scene::Scene load_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return scene::Scene::load(path, full_scene_schema());  // throws, naming the file
+  std::ostringstream text;
+  text << in.rdbuf();
+  return scene::Scene::parse(text.str(), path, scene_schema_for(text.str()));
+}
+
+scene::Key scene_schema_for(const std::string& text) {
+  auto built_in = [&](const char* role, const char* name) {
+    try {
+      const YAML::Node executable = YAML::Load(text)[role]["executable"];
+      return !executable || !executable.IsScalar() ||
+             fs::path(executable.as<std::string>()).filename() == name;
+    } catch (const YAML::Exception&) {
+      return true;  // the parser reports what is wrong with the text
+    }
+  };
+  return scene::scene_schema(built_in("fluid", "isph") ? isph::fluid_section_schema()
+                                                       : scene::foreign_partner_section("fluid"),
+                             built_in("solid", "dem") ? dem::solid_section_schema()
+                                                      : scene::foreign_partner_section("solid"));
 }
 
 namespace {
@@ -741,7 +766,7 @@ int run_unguarded(const RunOptions& options) {
 
   std::optional<scene::Scene> scene;
   try {
-    scene.emplace(scene::Scene::load(scene_path, full_scene_schema()));
+    scene.emplace(load_scene(scene_path));
   } catch (const scene::SceneError& e) {
     for (const auto& issue : e.issues()) spdlog::error("{}", issue.format());
     spdlog::error("the scene was refused ({} problem{}); no partner was started", e.issues().size(),
@@ -861,7 +886,7 @@ int run_unguarded(const RunOptions& options) {
 
 int print_settings(const std::string& scene_path) {
   try {
-    std::cout << scene::Scene::load(scene_path, full_scene_schema()).settings_yaml();
+    std::cout << load_scene(scene_path).settings_yaml();
     return kRunDone;
   } catch (const scene::SceneError& e) {
     for (const auto& issue : e.issues()) std::cerr << issue.format() << '\n';

@@ -54,6 +54,7 @@ set(CASES
   scene_refuses_a_run_folder_path_too_long
   scene_every_bad_scene_is_refused_naming_file_line_and_key
   scene_cli_refuses_bad_scene
+  scene_foreign_partner_checks_its_own_section
   bench_accuracy_cost_pipeline)
 foreach(case ${CASES})
   string(REGEX REPLACE "^([a-z]+)_(.*)$" "\\1.\\2" test_name ${case})

@@ -1006,10 +1006,23 @@ def scene_cli_refuses_bad_scene(bindir):
     run = Run(bindir, "bad_scene_typo.yaml")
     run()
     run.expect_exit(2)
-    run.expect_log("bad_scene_typo.yaml:7:3: key 'fluid.densty': unknown key 'densty' in section "
+    run.expect_log("bad_scene_typo.yaml:10:3: key 'fluid.densty': unknown key 'densty' in section "
                    "'fluid'; did you mean 'density'?",
                    "no partner was started")
     check(not os.path.exists(run.run_dir), "a run folder was created for a refused scene")
+    run.cleanup()
+
+
+def scene_foreign_partner_checks_its_own_section(bindir):
+    """A partner that is not a built-in one owns its section: cosim checks the partner keys,
+    starts it, and the partner's refusal at Init names the file, line and key."""
+    run = Run(bindir, "foreign_partner_typo.yaml")
+    run()
+    run.expect_exit(3)
+    run.expect_log("fluid partner 'mock_fluid'", "foreign_partner_typo.yaml:9:3: key "
+                   "'fluid.densty': unknown key 'densty' in section 'fluid'; did you mean "
+                   "'density'?")
+    expect_no_children(run.partner_pids())
     run.cleanup()
 
 

@@ -254,3 +254,34 @@ TEST(Scene, SettingsListEveryDefaultMarked) {
   EXPECT_EQ(settings.find("end: 0.1  # default"), std::string::npos) << settings;
   EXPECT_TRUE(same_values(parse(settings).root(), scene.root())) << settings;
 }
+
+// A partner that is not a built-in one owns its section: cosim checks the partner keys and
+// passes every other key on; a built-in partner's section is checked key by key.
+TEST(Scene, AForeignPartnersSectionIsCheckedOnlyForThePartnerKeys) {
+  const std::string foreign = R"(dimension: 2
+gravity: [0, -9.81]
+time: {end: 0.1, dt: 0.001}
+fluid:
+  executable: ./my_lbm_fluid
+  lattice: d2q9
+  threads: 2
+)";
+  const auto parse_own = [](const std::string& text) {
+    return Scene::parse(text, "test.yaml", cosim::orchestrator::scene_schema_for(text));
+  };
+  const auto scene = parse_own(foreign);
+  EXPECT_EQ(scene.root()["fluid"]["lattice"].as<std::string>(), "d2q9");
+  EXPECT_EQ(scene.root()["fluid"]["arguments"].size(), 0u);  // the partner keys' defaults
+  try {
+    parse_own(replace(foreign, "threads: 2", "threads: -2"));
+    ADD_FAILURE() << "a negative thread count was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.issues().front().key, "fluid.threads");
+  }
+  try {
+    parse_own(replace(foreign, "./my_lbm_fluid", "isph"));
+    ADD_FAILURE() << "isph's section with an unknown key was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'lattice'"), std::string::npos);
+  }
+}

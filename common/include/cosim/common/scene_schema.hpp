@@ -42,6 +42,7 @@ struct Key {
   std::vector<std::string> choice_list;
   bool length_is_dimension = false;  // Vector: one entry per spatial dimension
   std::vector<Key> children;         // Section, SectionList
+  bool is_open = false;  // Section: keys beyond its children pass unread (a foreign partner's)
   // Cross-key checks of a Section or each SectionList item, after its keys are valid.
   std::function<void(const YAML::Node& node, const std::string& path, ErrorSink& errors)> check;
 
@@ -101,6 +102,10 @@ struct Key {
   }
   Key&& at_most(double v) && {
     upper = v;
+    return std::move(*this);
+  }
+  Key&& open() && {
+    is_open = true;
     return std::move(*this);
   }
   Key&& checked(decltype(check) c) && {

@@ -14,6 +14,10 @@ std::vector<Key> partner_keys(const std::string& role);
 // as seen by one solver).
 Key unchecked_section(const std::string& name);
 
+// The section of a partner that is not one of ours: the partner keys checked, every other key
+// passed on unread for the partner to validate at Init.
+Key foreign_partner_section(const std::string& role);
+
 Key scene_schema(Key fluid_section, Key solid_section);
 
 }  // namespace cosim::scene

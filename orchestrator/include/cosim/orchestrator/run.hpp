@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "cosim/common/scene.hpp"
 #include "cosim/common/scene_schema.hpp"
 
 namespace cosim::orchestrator {
@@ -31,6 +32,12 @@ struct RunOptions {
 
 // The schema of a whole scene with the built-in fluid and solid sections.
 scene::Key full_scene_schema();
+// The schema a scene is checked with: the built-in solvers' sections where the scene's
+// `executable` is one of them (isph, dem: cosim checks every key), the partner keys only where
+// it is another program (which validates its section itself at Init). `text`: the scene's.
+scene::Key scene_schema_for(const std::string& text);
+// The scene file at `path` checked with scene_schema_for its text; throws SceneError.
+scene::Scene load_scene(const std::string& path);
 
 int run(const RunOptions& options);
 
