@@ -32,3 +32,9 @@ solid:
 coupling: {scheme: serial}
 output: {frame_interval: 0.02}
 checkpoint: {interval: 0.1}
+# What the paper's figures show, sampled into probes.csv (docs/probes.md): the fronts of the
+# water and of the beads, and the load of the water and the beads on the gate at every step.
+probes:
+  - {name: water_front, kind: front, of: fluid, direction: [1, 0], interval: 0.005}
+  - {name: bead_front, kind: front, of: beads, direction: [1, 0], interval: 0.005}
+  - {name: gate_load, kind: force, wall: gate}
