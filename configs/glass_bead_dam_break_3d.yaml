@@ -30,3 +30,8 @@ solid:
 coupling: {scheme: serial, timeout: 3600}  # Init relaxes the fluid around 12k beads: minutes
 output: {frame_interval: 0.02}
 checkpoint: {interval: 0.05}
+# The fronts of the water and of the beads, and the load on the gate (docs/probes.md).
+probes:
+  - {name: water_front, kind: front, of: fluid, direction: [1, 0, 0], interval: 0.02}
+  - {name: bead_front, kind: front, of: beads, direction: [1, 0, 0], interval: 0.02}
+  - {name: gate_load, kind: force, wall: gate, interval: 0.001}
