@@ -61,8 +61,9 @@ def dam_break_error(run, scene):
 
 def porous_dam_break_error(run, scene):
     """The worst of the five profiles' RMS distance (m) from the measured free surface, the
-    surface at x taken as validation.fluid.PorousDamBreak takes it: the highest particle within
-    0.75 dx of x that has another within 1.5 dx, plus dx / 2."""
+    surface at x read from the frames as the highest particle within 0.75 dx of x that has
+    another within 1.5 dx, plus dx / 2. (validation.fluid.PorousDamBreak reads water-level
+    probes in-process instead; at dx = 10 mm the two differ by up to 4 mm on a profile's RMS.)"""
     dx = scene["fluid"]["particle_spacing"]
     data = os.path.join(DATA, "liu_1999_porous_dam_break.csv")
     measured = np.loadtxt(data, delimiter=",", comments=("#", "t"))
