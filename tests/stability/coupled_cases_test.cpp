@@ -127,9 +127,9 @@ TEST(CoupledHardCases, BeadCloudFallsIntoStillWater) {
 // it (0.3 s); coupled, the water takes its share of the load in the first 0.2 s (a bead perched
 // against the wall by the dry pour drops into a pocket then, by 1 d at about 0.1 s), and from
 // then on no bead may creep: drift below 0.05 d over the next second. Volume and pressure are
-// bounded over the whole run. The scene names adaptive smoothing: with one h a fluid particle in
-// the bed has too few neighbours for its kernel density to come down to eps rho0 (up to +23 %
-// after the start's relaxation).
+// bounded over the whole run. It needs the adaptive smoothing of the defaults: with one h a
+// fluid particle in the bed has too few neighbours for its kernel density to come down to
+// eps rho0.
 void dense_bed_rests(const char* name, const validation::SceneEdits& edits = {}) {
   const auto scene = load_hard_case("dense_bed_at_rest.yaml", edits);
   auto poured = dem::build_solver<2>(scene);
@@ -150,7 +150,7 @@ TEST(CoupledHardCases, DenseBedRestsUnderStillWater) {
 
 // The same bed with the conservative momentum exchange (docs/coupling.md) and Eq. 26's buoyancy:
 // with -V_s grad p instead, the kernel density's error enters the bed's hydrostatic gradient in
-// that form and the beads drift 0.061 d (measured), so a bed at rest names archimedes with it.
+// that form and the beads drift beyond the bound, so a bed at rest names archimedes with it.
 TEST(CoupledHardCases, DenseBedRestsWithTheConservativeExchange) {
   dense_bed_rests(
       "dense bed, conservative exchange",
