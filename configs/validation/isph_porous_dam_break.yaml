@@ -11,7 +11,7 @@
 # (2014), Coastal Eng. 84:56-72, with which the published VOF reproduction of this case runs
 # (OpenFOAM's porousDamBreak): alpha = 500, beta = 2 (1 + 7.5 / KC) with KC = 128. With Akbari's
 # alpha_c = 200, beta_c = 1.1 (the solver's defaults) the dam passes its water 16-23 % too easily
-# and the late profiles are 0.023-0.027 m off (validation.fluid.PorousDamBreak.Akbari*).
+# and the late profiles are further off (validation.fluid.PorousDamBreak.Akbari*, bound 0.03 m).
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 1.95, dt: 1.0e-3}
