@@ -15,11 +15,6 @@ namespace {
 const std::vector<std::string> kKindNames = {"water_level", "pressure", "velocity",
                                              "force",       "front",    "bed_height"};
 
-Kind kind_from_name(const std::string& name) {
-  const auto it = std::find(kKindNames.begin(), kKindNames.end(), name);
-  return static_cast<Kind>(it - kKindNames.begin());
-}
-
 bool is_line(Kind kind) {
   return kind == Kind::WaterLevel || kind == Kind::BedHeight;
 }
@@ -54,7 +49,7 @@ KindKeys keys_of(Kind kind) {
 
 void check_probe(const YAML::Node& node, const std::string& path, scene::ErrorSink& errors) {
   const std::string kind_text = node["kind"].as<std::string>();
-  const Kind kind = kind_from_name(kind_text);
+  const Kind kind = *kind_from_name(kind_text);  // the schema's choice of kKindNames
   const KindKeys wanted = keys_of(kind);
   auto demand = [&](const char* key, bool needed, const std::string& why) {
     if (needed && !node[key]) {
@@ -119,6 +114,12 @@ ForceTarget force_target(const std::string& on) {
                                 "boxes.N (N: the box's place in geometry.boxes, from 0)");
   }
   return target;
+}
+
+std::optional<Kind> kind_from_name(const std::string& name) {
+  const auto it = std::find(kKindNames.begin(), kKindNames.end(), name);
+  if (it == kKindNames.end()) return std::nullopt;
+  return static_cast<Kind>(it - kKindNames.begin());
 }
 
 std::string kind_name(Kind kind) {
@@ -239,15 +240,15 @@ void check_probes_against_scene(const YAML::Node& root, scene::ErrorSink& errors
   for (std::size_t k = 0; k < list.size(); ++k) {
     const YAML::Node node = list[k];
     if (!node.IsMap() || !node["name"] || !node["kind"]) continue;
-    if (std::count(kKindNames.begin(), kKindNames.end(), node["kind"].as<std::string>()) == 0)
-      continue;
+    const std::optional<Kind> kind_of = kind_from_name(node["kind"].as<std::string>());
+    if (!kind_of) continue;
     const std::string path = "probes[" + std::to_string(k) + "]";
     const std::string name = node["name"].as<std::string>();
     if (!names.insert(name).second) {
       errors.add(node["name"].Mark(), path + ".name", "'" + name + "' names two probes");
     }
     Probe probe;
-    probe.kind = kind_from_name(node["kind"].as<std::string>());
+    probe.kind = *kind_of;
     if (node["of"]) probe.target = node["of"].as<std::string>();
     if (node["wall"]) probe.target = node["wall"].as<std::string>();
     const std::string kind = node["kind"].as<std::string>();
@@ -328,7 +329,7 @@ std::vector<Probe> probes_of(const YAML::Node& root) {
     Probe probe;
     probe.id = static_cast<std::uint32_t>(k);
     probe.name = node["name"].as<std::string>();
-    probe.kind = kind_from_name(node["kind"].as<std::string>());
+    probe.kind = *kind_from_name(node["kind"].as<std::string>());
     if (node["position"]) probe.position = scene::as_vector(node["position"]);
     if (node["direction"]) probe.direction = normalized(scene::as_vector(node["direction"]));
     if (is_line(probe.kind)) probe.direction = normalized(up);

@@ -49,14 +49,16 @@ scene::Scene load_scene(const std::string& path) {
 }
 
 scene::Key scene_schema_for(const std::string& text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    return full_scene_schema();  // the parser reports what is wrong with the text
+  }
   auto built_in = [&](const char* role, const char* name) {
-    try {
-      const YAML::Node executable = YAML::Load(text)[role]["executable"];
-      return !executable || !executable.IsScalar() ||
-             fs::path(executable.as<std::string>()).filename() == name;
-    } catch (const YAML::Exception&) {
-      return true;  // the parser reports what is wrong with the text
-    }
+    const YAML::Node section = root.IsMap() ? root[role] : YAML::Node();
+    const YAML::Node executable = section.IsMap() ? section["executable"] : YAML::Node();
+    return !executable.IsScalar() || fs::path(executable.Scalar()).filename() == name;
   };
   return scene::scene_schema(built_in("fluid", "isph") ? isph::fluid_section_schema()
                                                        : scene::foreign_partner_section("fluid"),

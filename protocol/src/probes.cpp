@@ -27,15 +27,10 @@ probes::Probe probe_of(const v1::Probe& message, unsigned dimension) {
   probes::Probe probe;
   probe.id = message.id();
   probe.name = "probe " + std::to_string(message.id());
-  bool known = false;
-  for (int k = 0; k <= static_cast<int>(probes::Kind::BedHeight); ++k) {
-    if (probes::kind_name(static_cast<probes::Kind>(k)) == message.kind()) {
-      probe.kind = static_cast<probes::Kind>(k);
-      known = true;
-    }
-  }
-  if (!known)
+  const std::optional<probes::Kind> kind = probes::kind_from_name(message.kind());
+  if (!kind)
     reject("Probe " + std::to_string(message.id()) + " has unknown kind '" + message.kind() + "'");
+  probe.kind = *kind;
   auto vector = [&](const google::protobuf::RepeatedField<double>& field, const char* what) {
     if (!field.empty() && field.size() != static_cast<int>(dimension)) {
       reject("Probe " + std::to_string(message.id()) + "." + what + " has " +

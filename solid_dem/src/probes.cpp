@@ -16,7 +16,7 @@ std::optional<std::size_t> wall_index(const DemSolver<D>& solver, const probes::
   const probes::ForceTarget target = probes::force_target(probe.target);
   std::string name;
   if (target.kind == probes::ForceTarget::Kind::TankFace) {
-    name = std::string("tank ") + "xyz"[target.axis] + (target.max ? " max" : " min");
+    name = WallSet<D>::tank_face_name(target.axis, target.max);
   } else if (target.kind == probes::ForceTarget::Kind::Box) {
     name = "boxes[" + std::to_string(target.box) + "]";
   } else {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +30,8 @@ struct Probe {
 };
 
 std::string kind_name(Kind kind);
+// The kind of that name ("water_level", ...); none for another name.
+std::optional<Kind> kind_from_name(const std::string& name);
 
 // What a force probe's `wall` names: the gate, every wall together, a face of the tank
 // ("tank.x_min" ... "tank.z_max") or one of the scene's boxes ("boxes.N" for geometry.boxes[N]).

@@ -73,13 +73,17 @@ struct WallSet {
   }
 
   // The 2 D walls of a closed tank [lo, hi], normals pointing inwards.
+  // "tank x min" ...: the name of the tank's face at its min or max along an axis.
+  static std::string tank_face_name(int axis, bool max) {
+    return std::string("tank ") + "xyz"[axis] + (max ? " max" : " min");
+  }
+
   void add_tank(const Vec<D>& lo, const Vec<D>& hi) {
-    const char* axis = "xyz";
     for (int a = 0; a < D; ++a) {
       Vec<D> n = Vec<D>::Zero();
       n(a) = 1.0;
-      planes.push_back({std::string("tank ") + axis[a] + " min", lo, n});
-      planes.push_back({std::string("tank ") + axis[a] + " max", hi, -n});
+      planes.push_back({tank_face_name(a, false), lo, n});
+      planes.push_back({tank_face_name(a, true), hi, -n});
     }
   }
 };
